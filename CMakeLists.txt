@@ -1,0 +1,31 @@
+# sph_omp: weakly compressible SPH for free-surface flow, parallel with OpenMP.
+cmake_minimum_required(VERSION 3.20)
+project(sph_omp LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(SPH_BUILD_TESTS "Build the CTest suite" ON)
+
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(VTK REQUIRED COMPONENTS IOXML CommonCore CommonDataModel)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+
+add_subdirectory(neighbors)
+add_subdirectory(solver)
+add_subdirectory(io)
+add_subdirectory(cases)
+
+if(SPH_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

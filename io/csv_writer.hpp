@@ -1,0 +1,24 @@
+// A CSV series: a header, then one flushed row per call, so an interrupted run keeps its rows.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+namespace sph::io {
+
+class CsvWriter {
+  public:
+    CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& columns);
+    void writeRow(const std::vector<double>& values);
+    const std::filesystem::path& path() const { return path_; }
+
+  private:
+    std::filesystem::path path_;
+    std::ofstream out_;
+    size_t columns_;
+};
+
+}  // namespace sph::io

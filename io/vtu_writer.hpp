@@ -1,0 +1,39 @@
+// VTU frames of the particles, written through VTK as appended raw binary with vertex cells.
+#pragma once
+
+#include "io/pvd_index.hpp"
+#include "solver/particles.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sph::io {
+
+// The point fields a frame can hold (float32, except Type and ID which are int32).
+enum class OutputField { Velocity, Pressure, Density, Type, Id };
+
+// The fields every frame carries unless the case asks for fewer.
+std::vector<OutputField> defaultOutputFields();
+std::string fieldName(OutputField f);
+
+// Writes frames/frame_NNNNN.vtu under the output folder and keeps <name>.pvd up to date.
+class FrameSeries {
+  public:
+    FrameSeries(const std::filesystem::path& outputDir, const std::string& name, std::vector<OutputField> fields);
+    // Writes one frame of ps at simulated time t [s]; returns the frame's path.
+    std::filesystem::path write(const ParticleSet& ps, double t);
+    const std::filesystem::path& pvdPath() const { return pvd_.path(); }
+    int framesWritten() const { return frames_; }
+
+  private:
+    std::filesystem::path dir_;
+    std::vector<OutputField> fields_;
+    PvdIndex pvd_;
+    int frames_ = 0;
+};
+
+// Writes one VTU file (through a temporary and a rename) with the given fields.
+void writeVtu(const std::filesystem::path& path, const ParticleSet& ps, const std::vector<OutputField>& fields);
+
+}  // namespace sph::io

@@ -1,0 +1,69 @@
+// A uniform 2D cell grid built by counting sort, so that each row of neighbouring cells is one
+// contiguous range of (reordered) points.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+namespace sph::neighbors {
+
+using Point = Eigen::Vector2d;
+
+struct Box {
+    Point lo;
+    Point hi;
+};
+
+// Built in three named phases (Cabana style): count points per cell, exclusive scan into cell
+// offsets, deterministic scatter into a permutation. The grid never moves data: the caller applies
+// permutation() to every field, after which the points of cell c are [cellStart(c), cellStart(c+1)).
+class CellGrid {
+  public:
+    // cellSize must be at least the interaction radius. Points outside the box are clamped into the
+    // border cells, which keeps every true neighbour in the 3x3 block (clamping is monotone).
+    void build(const std::vector<Point>& x, double cellSize, const Box& box);
+
+    // permutation()[k] is the old index of the point that goes to position k.
+    const std::vector<int>& permutation() const { return perm_; }
+    int numCellsX() const { return nx_; }
+    int numCellsY() const { return ny_; }
+    double cellSize() const { return cellSize_; }
+    // Cell of the k-th point in sorted order.
+    int cellOf(int k) const { return sortedCell_[k]; }
+    int cellStart(int c) const { return cellStart_[c]; }
+
+    // Calls f(begin, end) for the three contiguous ranges (rows dy = -1, 0, 1, columns cx-1..cx+1)
+    // of sorted points that may lie within cellSize of a point in cell c.
+    template <class F>
+    void forEachNeighborRange(int c, F&& f) const {
+        const int cx = c % nx_;
+        const int cy = c / nx_;
+        const int x0 = cx > 0 ? cx - 1 : 0;
+        const int x1 = cx < nx_ - 1 ? cx + 1 : nx_ - 1;
+        const int y0 = cy > 0 ? cy - 1 : 0;
+        const int y1 = cy < ny_ - 1 ? cy + 1 : ny_ - 1;
+        for (int row = y0; row <= y1; ++row) {
+            const int begin = cellStart_[row * nx_ + x0];
+            const int end = cellStart_[row * nx_ + x1 + 1];
+            if (begin < end) f(begin, end);
+        }
+    }
+
+  private:
+    int cellIndex(const Point& p) const;
+    void countPoints(const std::vector<Point>& x);
+    void scanCounts();
+    void scatterPoints();
+
+    double cellSize_ = 0.0;
+    Point origin_ = Point::Zero();
+    int nx_ = 0;
+    int ny_ = 0;
+    std::vector<int> pointCell_;   // cell of each point, input order
+    std::vector<int> cellStart_;   // nx*ny+1 offsets
+    std::vector<int> perm_;        // sorted position -> input index
+    std::vector<int> sortedCell_;  // cell of each point, sorted order
+};
+
+}  // namespace sph::neighbors

@@ -1,0 +1,66 @@
+// The rates pass: one gather loop over each particle's neighbours that runs the terms a scene uses.
+#pragma once
+
+#include "neighbors/cell_grid.hpp"
+#include "solver/pair.hpp"
+
+#include <cmath>
+
+namespace sph {
+
+// A compile-time list of physics terms, each with a static accumulate(inputs, pair, accumulator).
+template <class... Terms>
+struct TermList {
+    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& acc) {
+        (Terms::accumulate(in, q, acc), ...);
+    }
+};
+
+// Sums the terms over the neighbours (within the kernel support, b = a included) of particle a.
+template <class Kernel, class Terms>
+RateAccumulator sumOverNeighbors(const RateInputs& in, const neighbors::CellGrid& grid, const Kernel& kernel,
+                                 int a) {
+    const ParticleSet& ps = in.ps;
+    const Real support2 = kernel.radius() * kernel.radius();
+    const Vec ra = ps.r[a];
+    const Vec va = ps.v[a];
+    RateAccumulator acc;
+    grid.forEachNeighborRange(grid.cellOf(a), [&](int begin, int end) {
+        for (int b = begin; b < end; ++b) {
+            const Vec rab = ra - ps.r[b];
+            const Real r2 = rab.squaredNorm();
+            if (r2 >= support2) continue;
+            const Real r = std::sqrt(r2);
+            const PairContext q{a, b, rab, va - ps.v[b], r2, kernel.value(r), kernel.gradFactor(r) * rab};
+            Terms::accumulate(in, q, acc);
+        }
+    });
+    return acc;
+}
+
+// Fills dvdt, drdt, drhodt and muMax of every particle. Fluid particles take FluidTerms, boundary
+// particles (dynamic boundary condition) BoundaryTerms; each particle writes only its own rates.
+// drdt = v_a + eps * XSPH sum for fluid, the prescribed velocity v_a for boundary particles.
+template <class Kernel, class FluidTerms, class BoundaryTerms>
+void computeRates(ParticleSet& ps, const neighbors::CellGrid& grid, const Kernel& kernel, const RateParams& prm) {
+    const RateInputs in{ps, prm};
+    const int n = ps.size();
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) {
+        if (ps.isFluid(a)) {
+            const RateAccumulator acc = sumOverNeighbors<Kernel, FluidTerms>(in, grid, kernel, a);
+            ps.drhodt[a] = acc.drho;
+            ps.dvdt[a] = acc.dv + prm.gravity;
+            ps.drdt[a] = ps.v[a] + prm.eps * acc.xsph;
+            ps.muMax[a] = acc.muMax;
+        } else {
+            const RateAccumulator acc = sumOverNeighbors<Kernel, BoundaryTerms>(in, grid, kernel, a);
+            ps.drhodt[a] = acc.drho;
+            ps.dvdt[a] = Vec::Zero();
+            ps.drdt[a] = ps.v[a];
+            ps.muMax[a] = 0.0;
+        }
+    }
+}
+
+}  // namespace sph

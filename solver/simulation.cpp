@@ -1,0 +1,110 @@
+// The step recipe: grid, rates, predictor, rates, corrector, filter, equation of state.
+#include "solver/simulation.hpp"
+
+#include "solver/mls_filter.hpp"
+#include "solver/time_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sph {
+namespace {
+
+// Padding of the grid cells beyond the kernel support, in units of h.
+constexpr Real kSkinOverH = 0.1;
+
+}  // namespace
+
+Simulation::Simulation(ParticleSet particles, const SolverSettings& settings,
+                       std::optional<PrescribedMotion> motion)
+    : ps_(std::move(particles)),
+      settings_(settings),
+      motion_(std::move(motion)),
+      kernel_(settings.h()),
+      rates_(selectRatesFunction(settings)),
+      skin_(kSkinOverH * settings.h()) {
+    params_.h = settings.h();
+    params_.eta2 = 0.01 * params_.h * params_.h;
+    params_.alpha = settings.alpha;
+    params_.eps = settings.eps;
+    rebuildGrid(false);
+    updateDerived(0.0);
+}
+
+Vec Simulation::gravityAt(Real t) const {
+    const Real T = settings_.gravityRampTime;
+    if (T <= 0.0 || t >= T) return settings_.gravity;
+    return 0.5 * (1.0 - std::cos(M_PI * std::max(t, 0.0) / T)) * settings_.gravity;
+}
+
+void Simulation::rebuildGrid(bool carryStepStart) {
+    grid_.build(ps_.r, kernel_.radius() + skin_, settings_.domain);
+    ps_.reorder(grid_.permutation(), carryStepStart);
+    rAtBuild_ = ps_.r;
+    ++gridBuilds_;
+}
+
+void Simulation::ensureGrid() {
+    const int n = ps_.size();
+    Real maxMove2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : maxMove2)
+    for (int a = 0; a < n; ++a) maxMove2 = std::max(maxMove2, (ps_.r[a] - rAtBuild_[a]).squaredNorm());
+    // Two particles approaching each other each by maxMove must stay within one padded cell.
+    if (2.0 * std::sqrt(maxMove2) > skin_) rebuildGrid(true);
+}
+
+void Simulation::updateDerived(Real t) {
+    if (motion_) applyBodyVelocity(*motion_, t, ps_);
+    applyEquationOfState(settings_.eos, ps_);
+}
+
+void Simulation::evaluateRates(Real t) {
+    params_.gravity = gravityAt(t);
+    rates_(ps_, grid_, kernel_, params_);
+}
+
+void Simulation::saveStepStart() {
+    ps_.rStart = ps_.r;
+    ps_.vStart = ps_.v;
+    ps_.rhoStart = ps_.rho;
+}
+
+void Simulation::advance(Real dt) {
+    const int n = ps_.size();
+    const Real rhoFloor = settings_.boundaryDensityFloor ? settings_.eos.rho0 : 0.0;
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) {
+        ps_.r[a] = ps_.rStart[a] + dt * ps_.drdt[a];
+        ps_.rho[a] = ps_.rhoStart[a] + dt * ps_.drhodt[a];
+        if (ps_.isFluid(a))
+            ps_.v[a] = ps_.vStart[a] + dt * ps_.dvdt[a];
+        else
+            ps_.rho[a] = std::max(ps_.rho[a], rhoFloor);
+    }
+}
+
+void Simulation::step() {
+    rebuildGrid(false);
+    updateDerived(time_);
+    saveStepStart();
+
+    evaluateRates(time_);
+    const Real dt = computeTimeStep(ps_, kernel_.h(), settings_.eos.c0, settings_.cfl);
+    advance(0.5 * dt);
+
+    ensureGrid();
+    updateDerived(time_ + 0.5 * dt);
+    evaluateRates(time_ + 0.5 * dt);
+    advance(dt);
+
+    time_ += dt;
+    dt_ = dt;
+    ++steps_;
+    if (settings_.filterInterval > 0 && steps_ % settings_.filterInterval == 0) {
+        ensureGrid();
+        filterDensityMls(ps_, grid_, kernel_);
+    }
+    updateDerived(time_);
+}
+
+}  // namespace sph

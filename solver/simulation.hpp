@@ -1,0 +1,68 @@
+// The time loop's state and the predictor-corrector step recipe.
+#pragma once
+
+#include "neighbors/cell_grid.hpp"
+#include "solver/boundary_motion.hpp"
+#include "solver/kernel.hpp"
+#include "solver/particles.hpp"
+#include "solver/scheme.hpp"
+#include "solver/settings.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace sph {
+
+class Simulation {
+  public:
+    Simulation(ParticleSet particles, const SolverSettings& settings,
+               std::optional<PrescribedMotion> motion = std::nullopt);
+
+    // Advances one time step (paper eqs. 13-15, the SPHysics predictor-corrector):
+    //  1. rebuild the cell grid and reorder every field; save the state at t^n;
+    //  2. rates at t^n; dt from them (Monaghan & Kos); predictor phi^{n+1/2} = phi^n + dt/2 rate^n;
+    //  3. rates at t^{n+1/2}; phi^{n+1} = 2 (phi^n + dt/2 rate^{n+1/2}) - phi^n = phi^n + dt rate^{n+1/2};
+    //  4. every filterInterval steps the MLS density filter; the EOS gives P^{n+1}.
+    // Fluid particles take all three updates; boundary particles take density, and positions from
+    // their prescribed velocity (walls: zero). The grid's cells are padded by a skin, and it is
+    // rebuilt inside the step only when particles have moved more than half the skin.
+    void step();
+
+    const ParticleSet& particles() const { return ps_; }
+    ParticleSet& particles() { return ps_; }
+    const SolverSettings& settings() const { return settings_; }
+    const CubicSplineKernel& kernel() const { return kernel_; }
+    const neighbors::CellGrid& grid() const { return grid_; }
+    Real time() const { return time_; }
+    Real lastDt() const { return dt_; }
+    long stepCount() const { return steps_; }
+    long gridBuilds() const { return gridBuilds_; }
+
+    // Gravity at time t, with the settings' ramp.
+    Vec gravityAt(Real t) const;
+    // Rates of the current state at the current time (used by the first step and by tests).
+    void evaluateRates(Real t);
+
+  private:
+    void rebuildGrid(bool carryStepStart);
+    void ensureGrid();
+    void saveStepStart();
+    void advance(Real dt);  // phi = phi_start + dt * rate
+    void updateDerived(Real t);
+
+    ParticleSet ps_;
+    SolverSettings settings_;
+    std::optional<PrescribedMotion> motion_;
+    CubicSplineKernel kernel_;
+    RatesFunction rates_;
+    RateParams params_;
+    neighbors::CellGrid grid_;
+    std::vector<Vec> rAtBuild_;  // positions when the grid was built, in the grid's order
+    Real skin_;
+    Real time_ = 0.0;
+    Real dt_ = 0.0;
+    long steps_ = 0;
+    long gridBuilds_ = 0;
+};
+
+}  // namespace sph

@@ -1,0 +1,17 @@
+// XSPH transport-velocity correction.
+#pragma once
+
+#include "solver/pair.hpp"
+
+namespace sph {
+
+// d r_a / dt = v_a + eps sum_b (m_b / rhobar_ab) v_ba W_ab   (paper eq. 12, Monaghan 1989);
+// this term accumulates the sum, the driver multiplies by eps and adds v_a.
+struct Xsph {
+    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& acc) {
+        const Real rhobar = 0.5 * (in.ps.rho[q.a] + in.ps.rho[q.b]);
+        acc.xsph -= (in.ps.m[q.b] / rhobar * q.W) * q.vab;
+    }
+};
+
+}  // namespace sph
