@@ -79,7 +79,7 @@ CaseSetup makeDamBreak(const RunOverrides& o) {
     setup.referenceSpeed = std::sqrt(g * 2.0 * a);
     s.eos.c0 = p.c0Factor * setup.referenceSpeed;
     s.alpha = 0.02;
-    const double L = p.tankLength * a;
+    const double L = snapToLattice(p.tankLength * a, s.dx);
     const double margin = (kWallLayers + 2) * s.dx;
     s.domain = {Vec(-margin, -margin), Vec(L + margin, p.wallHeight * a + margin)};
     const double timeScale = std::sqrt(a / (2.0 * g));  // t = T * timeScale
@@ -90,7 +90,7 @@ CaseSetup makeDamBreak(const RunOverrides& o) {
     const TaitEos eos = s.eos;
     auto rhoAt = [&](Real y) { return hydrostaticDensity(eos, g, 2.0 * a, y); };
     addFluidBlock(setup.particles, Vec(0, 0), Vec(a, 2.0 * a), s.dx, rhoAt);
-    addTankWalls(setup.particles, Vec(0, 0), Vec(L, p.wallHeight * a), s.dx, rhoAt);
+    addTankWalls(setup.particles, Vec(0, 0), Vec(L, snapToLattice(p.wallHeight * a, s.dx)), s.dx, rhoAt);
     setup.probes.push_back(std::make_unique<FrontProbe>(a, s.dx));
     std::ostringstream note;
     note << "column a = " << a << " m wide, 2a high, tank " << p.tankLength << " a long; T = t sqrt(2g/a), t = T * "

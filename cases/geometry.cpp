@@ -1,6 +1,7 @@
 // Lattice fills for fluid and boundary particles.
 #include "cases/geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sph::cases {
@@ -19,6 +20,8 @@ void fillLattice(ParticleSet& ps, const Vec& lo, const Vec& hi, Real dx, Particl
 }
 
 }  // namespace
+
+Real snapToLattice(Real length, Real dx) { return std::max(1.0, std::round(length / dx)) * dx; }
 
 Real hydrostaticDensity(const TaitEos& eos, Real g, Real ySurface, Real y) {
     return y < ySurface ? eos.density(eos.rho0 * g * (ySurface - y)) : eos.rho0;

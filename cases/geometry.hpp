@@ -11,6 +11,10 @@ namespace sph::cases {
 // Number of boundary layers: with h = 1.3 dx the support 2h = 2.6 dx is covered by three layers.
 constexpr int kWallLayers = 3;
 
+// The length nearest to `length` that holds a whole number of spacings dx, so that fluid blocks
+// and walls built on the dx lattice meet without overlap or gap.
+Real snapToLattice(Real length, Real dx);
+
 // Density of a particle at height y below a free surface at ySurface, in hydrostatic equilibrium
 // with gravity g: rho = EOS^-1(rho0 g (ySurface - y)), and rho0 above the surface.
 Real hydrostaticDensity(const TaitEos& eos, Real g, Real ySurface, Real y);

@@ -51,6 +51,8 @@ CaseSetup makeHydrostaticTank(const RunOverrides& o) {
     s.eos.c0 = p.c0Factor * setup.referenceSpeed;
     s.alpha = 0.1;
     const double dx = s.dx;
+    p.length = snapToLattice(p.length, dx);
+    p.wallHeight = snapToLattice(p.wallHeight, dx);
     const double margin = (kWallLayers + 2) * dx;
     s.domain = {Vec(-margin, -margin), Vec(p.length + margin, p.wallHeight + margin)};
     setup.endTime = p.endTime;

@@ -13,7 +13,7 @@ struct HydrostaticTankParams {
     double depth = 0.9;         // water depth H [m]
     double resolution = 30.0;   // particles across the depth [-]
     double c0Factor = 10.0;     // c0 / sqrt(g H) [-]
-    double endTime = 3.0;       // [s]
+    double endTime = 10.0;      // [s]: past the lattice rearrangement (KE peaks near 5 s)
     double outputInterval = 0.1;  // [s]
 };
 

@@ -1,1 +1,20 @@
-# tests
+# The CTest suite: unit (fast), smoke (every case runs and writes readable output), validation (slow).
+include(GoogleTest)
+
+# With ctest -j2 two tests share the two cores: unit and smoke tests wait passively (no OpenMP
+# spinning against each other), validation runs take one thread each.
+function(sph_test name label env)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE sph_cases GTest::gtest GTest::gtest_main VTK::IOXML VTK::CommonCore
+                        VTK::CommonDataModel)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT ${env} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+sph_test(unit_tests unit OMP_WAIT_POLICY=PASSIVE
+  test_kernel.cpp test_cell_grid.cpp test_particles.cpp test_rates.cpp test_mls_filter.cpp
+  test_integrator.cpp test_threads.cpp test_io.cpp)
+sph_test(smoke_tests smoke OMP_WAIT_POLICY=PASSIVE test_smoke.cpp)
+sph_test(validation_tests validation OMP_NUM_THREADS=1 test_validation.cpp)
+
+add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:sph_omp>)
+set_tests_properties(cli_errors PROPERTIES LABELS smoke)

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Bad input gets one clear line on stderr and a non-zero exit, and writes nothing.
+set -u
+exe=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+
+expect_error() {  # expect_error "pattern" args...
+    local pattern=$1; shift
+    local err rc
+    err=$(cd "$tmp" && "$exe" "$@" 2>&1 >/dev/null); rc=$?
+    if [ "$rc" -eq 0 ]; then echo "FAIL: '$*' exited 0"; fail=1; return; fi
+    if [ "$(printf '%s\n' "$err" | wc -l)" -ne 1 ]; then echo "FAIL: '$*' printed more than one line: $err"; fail=1; fi
+    if ! printf '%s' "$err" | grep -q -- "$pattern"; then echo "FAIL: '$*' said '$err', expected '$pattern'"; fail=1; fi
+    echo "ok: $* -> $err"
+}
+
+expect_error "not in" --case no_such_case
+expect_error "resolution" --case dam_break --resolution -4
+expect_error "resolution" --case dam_break --resolution abc
+expect_error "cfl" --case dam_break --cfl 0
+expect_error "c0" --case dam_break --c0 5 --c0-factor 10
+expect_error "no case" --end-time 1
+expect_error "not writable\|cannot create" --case dam_break --output /proc/sph_omp_out
+printf 'case = "dam_break"\nresolutoin = 3\n' > "$tmp/bad.toml"
+expect_error "resolutoin" --config "$tmp/bad.toml"
+printf 'case = "dam_break"\nresolution = [[[\n' > "$tmp/broken.toml"
+expect_error "." --config "$tmp/broken.toml"
+expect_error "." --config "$tmp/missing.toml"
+left=$(find "$tmp" -mindepth 1 -not -name '*.toml' | head -1)
+if [ -n "$left" ]; then echo "FAIL: bad input wrote $left"; fail=1; fi
+"$exe" --help | grep -q -- "--resolution" || { echo "FAIL: --help lacks --resolution"; fail=1; }
+"$exe" --list-cases | grep -q "dam_break" || { echo "FAIL: --list-cases lacks dam_break"; fail=1; }
+exit $fail

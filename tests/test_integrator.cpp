@@ -1,0 +1,50 @@
+// Unit test of the predictor-corrector step: second-order convergence under time-dependent forcing.
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+using namespace sph;
+using namespace sph::test;
+
+namespace {
+
+// A lone fluid particle under gravity ramped in as g (1 - cos(pi t / T)) / 2 has
+// v(t) = g/2 (t - T/pi sin(pi t/T)), y(t) = g/2 (t^2/2 + (T/pi)^2 (cos(pi t/T) - 1)) for t < T.
+// Returns the error in (y, v) after `steps` steps at the given CFL number, relative to the exact.
+std::pair<Real, Real> rampError(Real cfl, int steps) {
+    const Real dx = 0.01;
+    SolverSettings s = freeSettings(dx);
+    s.gravity = Vec(0.0, -9.81);
+    s.gravityRampTime = 0.5;
+    s.cfl = cfl;
+    s.eos.c0 = 0.65;  // h / c0 = 0.02 s sets dt = CFL * 0.02 s (the force limit sqrt(h/g) is larger)
+    s.domain = {Vec(-1, -10), Vec(1, 1)};
+    ParticleSet ps;
+    ps.add(Vec::Zero(), Vec::Zero(), 1000.0, 0.1, ParticleType::Fluid);
+    Simulation sim(ps, s);
+    for (int k = 0; k < steps; ++k) sim.step();
+    const Real t = sim.time();
+    const Real T = s.gravityRampTime;
+    const Real g = -9.81;
+    EXPECT_LT(t, T);
+    const Real v = 0.5 * g * (t - T / M_PI * std::sin(M_PI * t / T));
+    const Real y = 0.5 * g * (t * t / 2.0 + (T / M_PI) * (T / M_PI) * (std::cos(M_PI * t / T) - 1.0));
+    return {std::abs(sim.particles().r[0].y() - y) / std::abs(y), std::abs(sim.particles().v[0].y() - v) / std::abs(v)};
+}
+
+}  // namespace
+
+TEST(Integrator, ConvergesAtSecondOrder) {
+    // dt = CFL h / c0, so halving the CFL number halves dt; both runs cover t = 0.32 s of the 0.5 s ramp.
+    const auto coarse = rampError(0.4, 40);
+    const auto fine = rampError(0.2, 80);
+    const Real orderY = std::log2(coarse.first / fine.first);
+    const Real orderV = std::log2(coarse.second / fine.second);
+    std::cout << "observed order: position " << orderY << ", velocity " << orderV << "\n";
+    EXPECT_GT(coarse.first, 0.0);
+    EXPECT_NEAR(orderY, 2.0, 0.3) << "position errors " << coarse.first << " -> " << fine.first;
+    EXPECT_NEAR(orderV, 2.0, 0.3) << "velocity errors " << coarse.second << " -> " << fine.second;
+}

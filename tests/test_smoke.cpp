@@ -1,0 +1,74 @@
+// Smoke tests: every registered case runs a few steps and writes a series that VTK reads back.
+#include "cases/registry.hpp"
+#include "cases/run_case.hpp"
+
+#include <gtest/gtest.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLUnstructuredGridReader.h>
+#include <vtkXMLUtilities.h>
+
+#include <filesystem>
+#include <sstream>
+
+using namespace sph;
+namespace fs = std::filesystem;
+
+class CaseSmoke : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CaseSmoke, RunsAFewStepsAndWritesAReadableSeries) {
+    const cases::CaseInfo* info = cases::findCase(GetParam());
+    ASSERT_NE(info, nullptr);
+    cases::RunOverrides o;
+    o.resolution = 8;
+    cases::CaseSetup probe = info->make(o);
+    // About 30 steps: dt ~ CFL h / c0.
+    const double dt = probe.settings.cfl * probe.settings.h() / probe.settings.eos.c0;
+    o.endTime = 30 * dt;
+    o.outputInterval = 10 * dt;
+    cases::CaseSetup setup = info->make(o);
+    const int particles = setup.particles.size();
+    const fs::path dir = fs::temp_directory_path() / ("sph_omp_smoke_" + GetParam());
+    fs::remove_all(dir);
+    std::ostringstream log;
+    const cases::RunSummary summary = cases::runCase(setup, dir, log);
+    EXPECT_GE(summary.steps, 20);
+    EXPECT_TRUE(fs::exists(dir / "config.toml"));
+    EXPECT_TRUE(fs::exists(dir / "diagnostics.csv"));
+
+    vtkXMLDataElement* root = vtkXMLUtilities::ReadElementFromFile((dir / (GetParam() + ".pvd")).string().c_str());
+    ASSERT_NE(root, nullptr);
+    vtkXMLDataElement* collection = root->FindNestedElementWithName("Collection");
+    ASSERT_NE(collection, nullptr);
+    const int frames = collection->GetNumberOfNestedElements();
+    EXPECT_EQ(frames, summary.frames);
+    EXPECT_GE(frames, 3);
+    double previous = -1.0;
+    for (int k = 0; k < frames; ++k) {
+        vtkXMLDataElement* ds = collection->GetNestedElement(k);
+        const double t = std::stod(ds->GetAttribute("timestep"));
+        EXPECT_GT(t, previous);
+        previous = t;
+        vtkNew<vtkXMLUnstructuredGridReader> reader;
+        reader->SetFileName((dir / ds->GetAttribute("file")).string().c_str());
+        reader->Update();
+        vtkUnstructuredGrid* grid = reader->GetOutput();
+        ASSERT_EQ(grid->GetNumberOfPoints(), particles) << "frame " << k;
+        for (const char* name : {"Velocity", "Pressure", "Density", "Type", "ID"}) {
+            vtkDataArray* array = grid->GetPointData()->GetArray(name);
+            ASSERT_NE(array, nullptr) << name;
+            EXPECT_EQ(array->GetNumberOfTuples(), particles) << name;
+        }
+        EXPECT_EQ(grid->GetPointData()->GetArray("Velocity")->GetNumberOfComponents(), 3);
+    }
+    EXPECT_NEAR(previous, summary.simulatedTime, 1e-12);
+    root->Delete();
+}
+
+INSTANTIATE_TEST_SUITE_P(AllCases, CaseSmoke, ::testing::ValuesIn([] {
+                             std::vector<std::string> names;
+                             for (const auto& c : cases::registeredCases()) names.push_back(c.name);
+                             return names;
+                         }()));
