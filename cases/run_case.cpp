@@ -77,7 +77,7 @@ void checkStable(const Simulation& sim, const Diagnostics& d) {
 std::string effectiveConfig(const CaseSetup& setup) {
     const SolverSettings& s = setup.settings;
     std::ostringstream out;
-    out << std::setprecision(12);
+    out << std::setprecision(17);  // the keys read back bit for bit
     out << "# sph_omp effective configuration; rerun with: sph_omp --config config.toml\n";
     out << "case = \"" << setup.name << "\"\n";
     out << "resolution = " << setup.resolution << "\n";
@@ -88,7 +88,7 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "cfl = " << s.cfl << "\n";
     out << "eps = " << s.eps << "\n";
     out << "filter-interval = " << s.filterInterval << "\n";
-    out << "# derived: dx = " << s.dx << " m, h = " << s.h() << " m (h/dx = " << s.hOverDx << "), rho0 = "
+    out << std::setprecision(6) << "# derived: dx = " << s.dx << " m, h = " << s.h() << " m (h/dx = " << s.hOverDx << "), rho0 = "
         << s.eos.rho0 << " kg/m^3, gamma = " << s.eos.gamma << ", c0 / reference speed = "
         << s.eos.c0 / setup.referenceSpeed << ", viscosity " << toString(s.viscosity)
         << ", gravity ramp " << s.gravityRampTime << " s, boundary density floor rho0: "

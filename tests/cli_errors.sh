@@ -28,8 +28,17 @@ expect_error "resolutoin" --config "$tmp/bad.toml"
 printf 'case = "dam_break"\nresolution = [[[\n' > "$tmp/broken.toml"
 expect_error "." --config "$tmp/broken.toml"
 expect_error "." --config "$tmp/missing.toml"
-left=$(find "$tmp" -mindepth 1 -not -name '*.toml' | head -1)
+left=$(find "$tmp" -mindepth 1 -not -name '*.toml' | head -1)  # before the good runs below
 if [ -n "$left" ]; then echo "FAIL: bad input wrote $left"; fail=1; fi
+# A run's config.toml reproduces it.
+if (cd "$tmp" && "$exe" --case dam_break --resolution 6 --end-time 0.002 --output run1 >/dev/null &&
+    "$exe" --config run1/config.toml --output run2 >/dev/null); then
+    cmp -s <(grep -v '^# particles' "$tmp/run1/config.toml") <(grep -v '^# particles' "$tmp/run2/config.toml") ||
+        { echo "FAIL: config.toml of the rerun differs"; fail=1; }
+    echo "ok: --config run1/config.toml reruns the same configuration"
+else
+    echo "FAIL: rerun from config.toml failed"; fail=1
+fi
 "$exe" --help | grep -q -- "--resolution" || { echo "FAIL: --help lacks --resolution"; fail=1; }
 "$exe" --list-cases | grep -q "dam_break" || { echo "FAIL: --list-cases lacks dam_break"; fail=1; }
 exit $fail
