@@ -11,6 +11,12 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 option(SPH_BUILD_TESTS "Build the CTest suite" ON)
+# Every machine builds its own binary (the README's scripts), so tuning for the build machine is safe;
+# switch it off to build a binary for another machine.
+option(SPH_NATIVE "Compile with -march=native" ON)
+if(SPH_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -11,8 +11,7 @@ struct ArtificialViscosity {
     static Real pi(const RateInputs& in, const PairContext& q, Real vr) {
         const Real mu = in.prm.h * vr / (q.r2 + in.prm.eta2);
         const Real cbar = 0.5 * (in.ps.c[q.a] + in.ps.c[q.b]);
-        const Real rhobar = 0.5 * (in.ps.rho[q.a] + in.ps.rho[q.b]);
-        return vr < 0.0 ? -in.prm.alpha * cbar * mu / rhobar : 0.0;
+        return vr < 0.0 ? -in.prm.alpha * cbar * mu * q.rhobarInv : 0.0;
     }
 };
 

@@ -38,6 +38,20 @@ class CubicSplineKernel {
         return 0.0;
     }
 
+    // W(r) and gradFactor(r) together, sharing q and (2 - q); r > 0 expected for the gradient's 1/r
+    // branch (at r = 0 the q < 1 branch applies).
+    void evaluate(Real r, Real& W, Real& F) const {
+        const Real q = r * invH_;
+        if (q < 1.0) {
+            W = alphaD_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+            F = alphaD_ * invH_ * invH_ * (-3.0 + 2.25 * q);
+        } else {
+            const Real t = q < 2.0 ? 2.0 - q : 0.0;
+            W = alphaD_ * 0.25 * t * t * t;
+            F = -alphaD_ * 0.75 * t * t * invH_ * invH_ / q;
+        }
+    }
+
   private:
     Real h_;
     Real invH_;

@@ -29,6 +29,7 @@ struct PairContext {
     Real r2;     // |r_ab|^2 [m^2]
     Real W;      // W(|r_ab|, h) [1/m^2]
     Vec gradW;   // grad_a W_ab [1/m^3]
+    Real rhobarInv;  // 1 / rhobar_ab = 2 / (rho_a + rho_b) [m^3/kg]
 };
 
 // Rates of particle a, summed over its neighbours b.

@@ -30,8 +30,9 @@ RateAccumulator sumOverNeighbors(const RateInputs& in, const neighbors::CellGrid
             const Vec rab = ra - ps.r[b];
             const Real r2 = rab.squaredNorm();
             if (r2 >= support2) continue;
-            const Real r = std::sqrt(r2);
-            const PairContext q{a, b, rab, va - ps.v[b], r2, kernel.value(r), kernel.gradFactor(r) * rab};
+            Real W, F;
+            kernel.evaluate(std::sqrt(r2), W, F);
+            const PairContext q{a, b, rab, va - ps.v[b], r2, W, F * rab, 2.0 / (ps.rho[a] + ps.rho[b])};
             Terms::accumulate(in, q, acc);
         }
     });

@@ -9,8 +9,7 @@ namespace sph {
 // this term accumulates the sum, the driver multiplies by eps and adds v_a.
 struct Xsph {
     static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& acc) {
-        const Real rhobar = 0.5 * (in.ps.rho[q.a] + in.ps.rho[q.b]);
-        acc.xsph -= (in.ps.m[q.b] / rhobar * q.W) * q.vab;
+        acc.xsph -= (in.ps.m[q.b] * q.rhobarInv * q.W) * q.vab;
     }
 };
 
