@@ -34,6 +34,7 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     if (o.c0 && o.c0Factor) throw std::invalid_argument("--c0 and --c0-factor exclude each other");
     if (o.c0Factor) s.eos.c0 = checked(o.c0Factor, "--c0-factor", 0.1, 1000.0, 0.0) * setup.referenceSpeed;
     s.eos.c0 = checked(o.c0, "--c0", 1e-3, 1e6, s.eos.c0);
+    if (o.viscosity) s.viscosity = *o.viscosity;
     if (o.filterInterval) {
         if (*o.filterInterval < 0) throw std::invalid_argument("--filter-interval must be >= 0 steps");
         s.filterInterval = *o.filterInterval;

@@ -31,6 +31,7 @@ struct RunOverrides {
     std::optional<double> cfl;             // [-]
     std::optional<double> eps;             // [-]
     std::optional<int> filterInterval;     // [steps]
+    std::optional<ViscosityModel> viscosity;
 };
 
 // Something a case records while it runs (front position, wave cuts, ...), in CSV in the output folder.

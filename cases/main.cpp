@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <map>
 #include <stdexcept>
 
 namespace {
@@ -48,6 +49,10 @@ int main(int argc, char** argv) {
     c0->excludes(c0f);
     app.add_option("--cfl", o.cfl, "Courant number of the Monaghan & Kos time step [-]; default 0.2");
     app.add_option("--eps", o.eps, "XSPH coefficient epsilon [-], 0 = XSPH off; default 0.5");
+    const std::map<std::string, sph::ViscosityModel> viscosityNames{{"artificial", sph::ViscosityModel::Artificial},
+                                                                    {"none", sph::ViscosityModel::None}};
+    app.add_option("--viscosity", o.viscosity, "Viscosity model: artificial (Monaghan) or none; default artificial")
+        ->transform(CLI::CheckedTransformer(viscosityNames, CLI::ignore_case));
     app.add_option("--filter-interval", o.filterInterval, "MLS density filter every N steps, 0 = off; default 30");
     try {
         app.parse(argc, argv);
