@@ -16,10 +16,11 @@ namespace sph::cases {
 namespace {
 
 // Least-squares slope of Z over T for the samples with T in [lo, hi].
-double fittedSpeed(const std::vector<FrontSample>& s, double lo, double hi) {
+double fittedSpeed(const std::vector<FrontSample> &s, double lo, double hi) {
     double n = 0, st = 0, sz = 0, stt = 0, stz = 0;
-    for (const FrontSample& f : s) {
-        if (f.T < lo || f.T > hi) continue;
+    for (const FrontSample &f : s) {
+        if (f.T < lo || f.T > hi)
+            continue;
         n += 1;
         st += f.T;
         sz += f.Z;
@@ -35,27 +36,31 @@ double fittedSpeed(const std::vector<FrontSample>& s, double lo, double hi) {
 class FrontProbe : public Probe {
   public:
     FrontProbe(double a, double dx) : a_(a), dx_(dx) {}
-    void open(const std::filesystem::path& dir) override {
-        csv_ = std::make_unique<io::CsvWriter>(dir / "front.csv", std::vector<std::string>{"T", "Z", "t_s", "x_m"});
+    void open(const std::filesystem::path &dir) override {
+        csv_ = std::make_unique<io::CsvWriter>(dir / "front.csv",
+                                               std::vector<std::string>{"T", "Z", "t_s", "x_m"});
     }
-    void sample(const Simulation& sim) override {
-        const ParticleSet& ps = sim.particles();
+    void sample(const Simulation &sim) override {
+        const ParticleSet &ps = sim.particles();
         double xmax = -1e300;
         for (int a = 0; a < ps.size(); ++a)
-            if (ps.isFluid(a)) xmax = std::max(xmax, ps.r[a].x());
+            if (ps.isFluid(a))
+                xmax = std::max(xmax, ps.r[a].x());
         const double x = xmax + 0.5 * dx_;
         const double T = sim.time() * std::sqrt(2.0 * -sim.settings().gravity.y() / a_);
         series_.push_back({T, x / a_});
         if (T >= nextT_) {
             csv_->writeRow({T, x / a_, sim.time(), x});
-            while (nextT_ <= T) nextT_ += 0.01;
+            while (nextT_ <= T)
+                nextT_ += 0.01;
         }
     }
-    void finish(const Simulation&, std::ostream& summary) override {
+    void finish(const Simulation &, std::ostream &summary) override {
         const FrontComparison c = compareWithMartinMoyce(series_);
         summary << std::setprecision(4) << "dam-break front vs Martin & Moyce Table 2 (" << c.points
-                << " points): RMS(Z_sph - Z_exp) = " << c.rmsError << ", RMS relative = " << c.rmsRelativeError
-                << ", front speed dZ/dT = " << c.frontSpeed << " (experiment " << c.experimentSpeed << ")\n";
+                << " points): RMS(Z_sph - Z_exp) = " << c.rmsError
+                << ", RMS relative = " << c.rmsRelativeError << ", front speed dZ/dT = " << c.frontSpeed
+                << " (experiment " << c.experimentSpeed << ")\n";
     }
 
   private:
@@ -66,13 +71,13 @@ class FrontProbe : public Probe {
     std::unique_ptr<io::CsvWriter> csv_;
 };
 
-CaseSetup makeDamBreak(const RunOverrides& o) {
+CaseSetup makeDamBreak(const RunOverrides &o) {
     DamBreakParams p;
     p.resolution = resolvedResolution(o, p.resolution);
     CaseSetup setup;
     setup.name = "dam_break";
     setup.resolution = p.resolution;
-    SolverSettings& s = setup.settings;
+    SolverSettings &s = setup.settings;
     const double a = p.width;
     const double g = -s.gravity.y();
     s.dx = a / p.resolution;
@@ -82,7 +87,7 @@ CaseSetup makeDamBreak(const RunOverrides& o) {
     const double L = snapToLattice(p.tankLength * a, s.dx);
     const double margin = (kWallLayers + 2) * s.dx;
     s.domain = {Vec(-margin, -margin), Vec(L + margin, p.wallHeight * a + margin)};
-    const double timeScale = std::sqrt(a / (2.0 * g));  // t = T * timeScale
+    const double timeScale = std::sqrt(a / (2.0 * g)); // t = T * timeScale
     setup.endTime = p.endT * timeScale;
     setup.outputInterval = p.outputIntervalT * timeScale;
     applyCommonOverrides(o, setup);
@@ -93,29 +98,31 @@ CaseSetup makeDamBreak(const RunOverrides& o) {
     addTankWalls(setup.particles, Vec(0, 0), Vec(L, snapToLattice(p.wallHeight * a, s.dx)), s.dx, rhoAt);
     setup.probes.push_back(std::make_unique<FrontProbe>(a, s.dx));
     std::ostringstream note;
-    note << "column a = " << a << " m wide, 2a high, tank " << p.tankLength << " a long; T = t sqrt(2g/a), t = T * "
-         << timeScale << " s";
+    note << "column a = " << a << " m wide, 2a high, tank " << p.tankLength
+         << " a long; T = t sqrt(2g/a), t = T * " << timeScale << " s";
     setup.notes.push_back(note.str());
     return setup;
 }
 
-}  // namespace
+} // namespace
 
-const std::vector<FrontSample>& martinMoyceTable() {
-    static const std::vector<FrontSample> table{
-        {0.41, 1.11}, {0.84, 1.22}, {1.19, 1.44}, {1.43, 1.67}, {1.63, 1.89}, {1.83, 2.11}, {1.98, 2.33}, {2.20, 2.56},
-        {2.32, 2.78}, {2.51, 3.00}, {2.65, 3.22}, {2.83, 3.44}, {2.98, 3.67}, {3.11, 3.89}, {3.33, 4.11}};
+const std::vector<FrontSample> &martinMoyceTable() {
+    static const std::vector<FrontSample> table{{0.41, 1.11}, {0.84, 1.22}, {1.19, 1.44}, {1.43, 1.67},
+                                                {1.63, 1.89}, {1.83, 2.11}, {1.98, 2.33}, {2.20, 2.56},
+                                                {2.32, 2.78}, {2.51, 3.00}, {2.65, 3.22}, {2.83, 3.44},
+                                                {2.98, 3.67}, {3.11, 3.89}, {3.33, 4.11}};
     return table;
 }
 
-FrontComparison compareWithMartinMoyce(const std::vector<FrontSample>& series) {
+FrontComparison compareWithMartinMoyce(const std::vector<FrontSample> &series) {
     FrontComparison c;
     double sum2 = 0.0, sumRel2 = 0.0;
     std::vector<FrontSample> covered;
-    for (const FrontSample& e : martinMoyceTable()) {
+    for (const FrontSample &e : martinMoyceTable()) {
         auto hi = std::lower_bound(series.begin(), series.end(), e.T,
-                                   [](const FrontSample& s, double T) { return s.T < T; });
-        if (hi == series.begin() || hi == series.end()) continue;
+                                   [](const FrontSample &s, double T) { return s.T < T; });
+        if (hi == series.begin() || hi == series.end())
+            continue;
         const auto lo = hi - 1;
         const double w = (e.T - lo->T) / (hi->T - lo->T);
         const double Z = lo->Z + w * (hi->Z - lo->Z);
@@ -138,4 +145,4 @@ CaseInfo damBreakCase() {
             "particles across the column width a", makeDamBreak};
 }
 
-}  // namespace sph::cases
+} // namespace sph::cases

@@ -15,22 +15,23 @@ namespace {
 class PressureProfileProbe : public Probe {
   public:
     explicit PressureProfileProbe(HydrostaticTankParams p) : p_(p) {}
-    void open(const std::filesystem::path& dir) override { path_ = dir / "pressure_profile.csv"; }
-    void sample(const Simulation&) override {}
-    void finish(const Simulation& sim, std::ostream& summary) override {
-        const ParticleSet& ps = sim.particles();
+    void open(const std::filesystem::path &dir) override { path_ = dir / "pressure_profile.csv"; }
+    void sample(const Simulation &) override {}
+    void finish(const Simulation &sim, std::ostream &summary) override {
+        const ParticleSet &ps = sim.particles();
         const double rho0 = sim.settings().eos.rho0;
         const double g = -sim.settings().gravity.y();
         io::CsvWriter csv(path_, {"x", "y", "p", "p_exact", "error_over_rho0gH"});
         const double scale = rho0 * g * p_.depth;
         for (int a = 0; a < ps.size(); ++a) {
-            if (!ps.isFluid(a)) continue;
+            if (!ps.isFluid(a))
+                continue;
             const double exact = rho0 * g * (p_.depth - ps.r[a].y());
             csv.writeRow({ps.r[a].x(), ps.r[a].y(), ps.p[a], exact, (ps.p[a] - exact) / scale});
         }
         const HydrostaticError e = hydrostaticPressureError(ps, p_, rho0, g, 2.0 * sim.kernel().h());
-        summary << "hydrostatic pressure error / (rho0 g H) over " << e.samples
-                << " interior particles: max " << e.maxError << ", RMS " << e.rmsError << "\n";
+        summary << "hydrostatic pressure error / (rho0 g H) over " << e.samples << " interior particles: max "
+                << e.maxError << ", RMS " << e.rmsError << "\n";
     }
 
   private:
@@ -38,13 +39,13 @@ class PressureProfileProbe : public Probe {
     std::filesystem::path path_;
 };
 
-CaseSetup makeHydrostaticTank(const RunOverrides& o) {
+CaseSetup makeHydrostaticTank(const RunOverrides &o) {
     HydrostaticTankParams p;
     p.resolution = resolvedResolution(o, p.resolution);
     CaseSetup setup;
     setup.name = "hydrostatic_tank";
     setup.resolution = p.resolution;
-    SolverSettings& s = setup.settings;
+    SolverSettings &s = setup.settings;
     s.dx = p.depth / p.resolution;
     const double g = -s.gravity.y();
     setup.referenceSpeed = std::sqrt(g * p.depth);
@@ -65,20 +66,22 @@ CaseSetup makeHydrostaticTank(const RunOverrides& o) {
     addTankWalls(setup.particles, Vec(0, 0), Vec(p.length, p.wallHeight), dx, rhoAt);
     setup.probes.push_back(std::make_unique<PressureProfileProbe>(p));
     setup.notes.push_back("tank " + std::to_string(p.length) + " m x " + std::to_string(p.wallHeight) +
-                          " m, water depth H = " + std::to_string(p.depth) + " m, hydrostatic initial density");
+                          " m, water depth H = " + std::to_string(p.depth) +
+                          " m, hydrostatic initial density");
     return setup;
 }
 
-}  // namespace
+} // namespace
 
-HydrostaticError hydrostaticPressureError(const ParticleSet& ps, const HydrostaticTankParams& p, double rho0,
+HydrostaticError hydrostaticPressureError(const ParticleSet &ps, const HydrostaticTankParams &p, double rho0,
                                           double g, double margin) {
     HydrostaticError e;
     double sum2 = 0.0;
     const double scale = rho0 * g * p.depth;
     for (int a = 0; a < ps.size(); ++a) {
-        const Vec& x = ps.r[a];
-        if (!ps.isFluid(a) || x.y() < margin || x.x() < margin || x.x() > p.length - margin) continue;
+        const Vec &x = ps.r[a];
+        if (!ps.isFluid(a) || x.y() < margin || x.x() < margin || x.x() > p.length - margin)
+            continue;
         const double err = std::abs(ps.p[a] - rho0 * g * (p.depth - x.y())) / scale;
         e.maxError = std::max(e.maxError, err);
         sum2 += err * err;
@@ -93,4 +96,4 @@ CaseInfo hydrostaticTankCase() {
             "particles across the water depth H", makeHydrostaticTank};
 }
 
-}  // namespace sph::cases
+} // namespace sph::cases

@@ -3,15 +3,16 @@
 
 namespace sph::cases {
 
-const std::vector<CaseInfo>& registeredCases() {
+const std::vector<CaseInfo> &registeredCases() {
     static const std::vector<CaseInfo> cases{damBreakCase(), hydrostaticTankCase()};
     return cases;
 }
 
-const CaseInfo* findCase(const std::string& name) {
-    for (const CaseInfo& c : registeredCases())
-        if (c.name == name) return &c;
+const CaseInfo *findCase(const std::string &name) {
+    for (const CaseInfo &c : registeredCases())
+        if (c.name == name)
+            return &c;
     return nullptr;
 }
 
-}  // namespace sph::cases
+} // namespace sph::cases

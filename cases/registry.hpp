@@ -7,11 +7,11 @@
 
 namespace sph::cases {
 
-const std::vector<CaseInfo>& registeredCases();
+const std::vector<CaseInfo> &registeredCases();
 // The case of that name, or nullptr.
-const CaseInfo* findCase(const std::string& name);
+const CaseInfo *findCase(const std::string &name);
 
 CaseInfo hydrostaticTankCase();
 CaseInfo damBreakCase();
 
-}  // namespace sph::cases
+} // namespace sph::cases

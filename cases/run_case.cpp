@@ -22,62 +22,69 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double secondsSince(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 // One progress line: rewritten in place on a terminal, plain lines every 10% otherwise.
 class Progress {
   public:
-    Progress(std::ostream& out, double endTime) : out_(out), endTime_(endTime), tty_(isatty(STDOUT_FILENO)) {}
+    Progress(std::ostream &out, double endTime) : out_(out), endTime_(endTime), tty_(isatty(STDOUT_FILENO)) {}
     void update(double t, long steps, double wall, bool force = false) {
         const double fraction = endTime_ > 0 ? std::min(1.0, t / endTime_) : 1.0;
         if (tty_) {
-            if (!force && wall - lastWall_ < 0.5) return;
+            if (!force && wall - lastWall_ < 0.5)
+                return;
         } else if (!force && fraction < nextFraction_) {
             return;
         }
         lastWall_ = wall;
-        while (nextFraction_ <= fraction) nextFraction_ += 0.1;
+        while (nextFraction_ <= fraction)
+            nextFraction_ += 0.1;
         const double rate = wall > 0 ? steps / wall : 0.0;
         const double eta = fraction > 0 ? wall * (1.0 - fraction) / fraction : 0.0;
         std::ostringstream line;
         line << std::fixed << std::setprecision(4) << "t = " << t << " s  " << std::setprecision(1)
-             << 100.0 * fraction << "%  step " << steps << "  " << rate << " steps/s  ETA " << std::setprecision(0)
-             << eta << " s";
+             << 100.0 * fraction << "%  step " << steps << "  " << rate << " steps/s  ETA "
+             << std::setprecision(0) << eta << " s";
         if (tty_)
             out_ << "\r" << line.str() << "    " << std::flush;
         else
             out_ << line.str() << "\n" << std::flush;
     }
     void done() {
-        if (tty_) out_ << "\n";
+        if (tty_)
+            out_ << "\n";
     }
 
   private:
-    std::ostream& out_;
+    std::ostream &out_;
     double endTime_;
     bool tty_;
     double lastWall_ = -1.0;
     double nextFraction_ = 0.0;
 };
 
-void checkStable(const Simulation& sim, const Diagnostics& d) {
+void checkStable(const Simulation &sim, const Diagnostics &d) {
     std::ostringstream where;
     where << " at t = " << sim.time() << " s, step " << sim.stepCount();
     if (sim.stepCount() > 0 && (!std::isfinite(sim.lastDt()) || !(sim.lastDt() > 0.0)))
-        throw std::runtime_error("run went unstable: time step is " + std::to_string(sim.lastDt()) + where.str());
+        throw std::runtime_error("run went unstable: time step is " + std::to_string(sim.lastDt()) +
+                                 where.str());
     if (!std::isfinite(d.kineticEnergy) || !std::isfinite(d.maxDensityDeviation))
         throw std::runtime_error("run went unstable: NaN or Inf in the fluid state" + where.str());
     if (d.maxDensityDeviation > 0.3)
-        throw std::runtime_error("run went unstable: density deviation " + std::to_string(d.maxDensityDeviation) +
-                                 " exceeds 30%" + where.str() + " (c0 too low or CFL too large?)");
+        throw std::runtime_error("run went unstable: density deviation " +
+                                 std::to_string(d.maxDensityDeviation) + " exceeds 30%" + where.str() +
+                                 " (c0 too low or CFL too large?)");
 }
 
-}  // namespace
+} // namespace
 
-std::string effectiveConfig(const CaseSetup& setup) {
-    const SolverSettings& s = setup.settings;
+std::string effectiveConfig(const CaseSetup &setup) {
+    const SolverSettings &s = setup.settings;
     std::ostringstream out;
-    out << std::setprecision(17);  // the keys read back bit for bit
+    out << std::setprecision(17); // the keys read back bit for bit
     out << "# sph_omp effective configuration; rerun with: sph_omp --config config.toml\n";
     out << "case = \"" << setup.name << "\"\n";
     out << "resolution = " << setup.resolution << "\n";
@@ -89,30 +96,34 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "eps = " << s.eps << "\n";
     out << "filter-interval = " << s.filterInterval << "\n";
     out << "viscosity = \"" << toString(s.viscosity) << "\"\n";
-    out << std::setprecision(6) << "# derived: dx = " << s.dx << " m, h = " << s.h() << " m (h/dx = " << s.hOverDx
-        << "), rho0 = " << s.eos.rho0 << " kg/m^3, gamma = " << s.eos.gamma
-        << ", c0 / reference speed = " << s.eos.c0 / setup.referenceSpeed << ", gravity ramp " << s.gravityRampTime << " s, boundary density floor rho0: "
-        << (s.boundaryDensityFloor ? "on" : "off") << "\n";
+    out << std::setprecision(6) << "# derived: dx = " << s.dx << " m, h = " << s.h()
+        << " m (h/dx = " << s.hOverDx << "), rho0 = " << s.eos.rho0 << " kg/m^3, gamma = " << s.eos.gamma
+        << ", c0 / reference speed = " << s.eos.c0 / setup.referenceSpeed << ", gravity ramp "
+        << s.gravityRampTime << " s, boundary density floor rho0: " << (s.boundaryDensityFloor ? "on" : "off")
+        << "\n";
     out << "# particles = " << setup.particles.size() << ", threads = " << omp_get_max_threads() << "\n";
-    for (const std::string& note : setup.notes) out << "# " << note << "\n";
+    for (const std::string &note : setup.notes)
+        out << "# " << note << "\n";
     return out.str();
 }
 
-RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std::ostream& log) {
+RunSummary runCase(CaseSetup &setup, const std::filesystem::path &outputDir, std::ostream &log) {
     io::prepareOutputFolder(outputDir);
     io::writeFileAtomically(outputDir / "config.toml", effectiveConfig(setup));
     io::FrameSeries frames(outputDir, setup.name, setup.outputFields);
     io::CsvWriter diagnostics(outputDir / "diagnostics.csv",
                               {"time_s", "step", "dt_s", "kinetic_energy_J_per_m", "max_density_deviation",
                                "max_speed_m_per_s", "particles"});
-    for (auto& probe : setup.probes) probe->open(outputDir);
+    for (auto &probe : setup.probes)
+        probe->open(outputDir);
 
     Simulation sim(std::move(setup.particles), setup.settings, setup.motion);
     RunSummary summary;
     summary.particles = sim.particles().size();
-    log << "sph_omp: case " << setup.name << ", " << summary.particles << " particles, dx = " << setup.settings.dx
-        << " m, c0 = " << setup.settings.eos.c0 << " m/s, end time " << setup.endTime << " s, "
-        << omp_get_max_threads() << " threads, output " << outputDir.string() << "\n";
+    log << "sph_omp: case " << setup.name << ", " << summary.particles
+        << " particles, dx = " << setup.settings.dx << " m, c0 = " << setup.settings.eos.c0
+        << " m/s, end time " << setup.endTime << " s, " << omp_get_max_threads() << " threads, output "
+        << outputDir.string() << "\n";
 
     const auto start = Clock::now();
     auto writeOutput = [&] {
@@ -132,11 +143,13 @@ RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std
         sim.step();
         if (!std::isfinite(sim.lastDt()) || !(sim.lastDt() > 0.0))
             checkStable(sim, computeDiagnostics(sim.particles(), setup.settings.eos.rho0));
-        for (auto& probe : setup.probes) probe->sample(sim);
+        for (auto &probe : setup.probes)
+            probe->sample(sim);
         const bool last = sim.time() >= setup.endTime - tolerance;
         if (sim.time() >= nextOutput - tolerance || last) {
             writeOutput();
-            while (nextOutput <= sim.time() + tolerance) nextOutput += setup.outputInterval;
+            while (nextOutput <= sim.time() + tolerance)
+                nextOutput += setup.outputInterval;
         }
         progress.update(sim.time(), sim.stepCount(), secondsSince(start), last);
     }
@@ -147,14 +160,15 @@ RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std
     summary.wallSeconds = secondsSince(start);
 
     std::ostringstream lines;
-    for (auto& probe : setup.probes) probe->finish(sim, lines);
+    for (auto &probe : setup.probes)
+        probe->finish(sim, lines);
     log << "summary: " << summary.particles << " particles, " << summary.steps << " steps, "
-        << std::setprecision(4) << summary.wallSeconds << " s wall ("
-        << summary.outputSeconds << " s output), " << std::setprecision(3)
+        << std::setprecision(4) << summary.wallSeconds << " s wall (" << summary.outputSeconds
+        << " s output), " << std::setprecision(3)
         << summary.particles * static_cast<double>(summary.steps) / summary.wallSeconds
         << " particle-steps/s, " << summary.frames << " frames\n"
         << lines.str() << "output: " << frames.pvdPath().string() << "\n";
     return summary;
 }
 
-}  // namespace sph::cases
+} // namespace sph::cases

@@ -19,22 +19,23 @@ namespace sph::io {
 namespace {
 
 template <class Array, class Get>
-void addPointArray(vtkUnstructuredGrid* grid, const char* name, int components, vtkIdType n, Get get) {
+void addPointArray(vtkUnstructuredGrid *grid, const char *name, int components, vtkIdType n, Get get) {
     vtkNew<Array> array;
     array->SetName(name);
     array->SetNumberOfComponents(components);
     array->SetNumberOfTuples(n);
-    auto* data = array->GetPointer(0);
-    for (vtkIdType a = 0; a < n; ++a) get(a, data + a * components);
+    auto *data = array->GetPointer(0);
+    for (vtkIdType a = 0; a < n; ++a)
+        get(a, data + a * components);
     grid->GetPointData()->AddArray(array);
 }
 
-void addField(vtkUnstructuredGrid* grid, const ParticleSet& ps, OutputField f) {
+void addField(vtkUnstructuredGrid *grid, const ParticleSet &ps, OutputField f) {
     const vtkIdType n = ps.size();
     const std::string name = fieldName(f);
     switch (f) {
     case OutputField::Velocity:
-        addPointArray<vtkFloatArray>(grid, name.c_str(), 3, n, [&](vtkIdType a, float* out) {
+        addPointArray<vtkFloatArray>(grid, name.c_str(), 3, n, [&](vtkIdType a, float *out) {
             out[0] = static_cast<float>(ps.v[a].x());
             out[1] = static_cast<float>(ps.v[a].y());
             out[2] = 0.0f;
@@ -42,45 +43,52 @@ void addField(vtkUnstructuredGrid* grid, const ParticleSet& ps, OutputField f) {
         break;
     case OutputField::Pressure:
         addPointArray<vtkFloatArray>(grid, name.c_str(), 1, n,
-                                     [&](vtkIdType a, float* out) { *out = static_cast<float>(ps.p[a]); });
+                                     [&](vtkIdType a, float *out) { *out = static_cast<float>(ps.p[a]); });
         break;
     case OutputField::Density:
         addPointArray<vtkFloatArray>(grid, name.c_str(), 1, n,
-                                     [&](vtkIdType a, float* out) { *out = static_cast<float>(ps.rho[a]); });
+                                     [&](vtkIdType a, float *out) { *out = static_cast<float>(ps.rho[a]); });
         break;
     case OutputField::Type:
         addPointArray<vtkIntArray>(grid, name.c_str(), 1, n,
-                                   [&](vtkIdType a, int* out) { *out = static_cast<int>(ps.type[a]); });
+                                   [&](vtkIdType a, int *out) { *out = static_cast<int>(ps.type[a]); });
         break;
     case OutputField::Id:
-        addPointArray<vtkIntArray>(grid, name.c_str(), 1, n, [&](vtkIdType a, int* out) { *out = ps.id[a]; });
+        addPointArray<vtkIntArray>(grid, name.c_str(), 1, n, [&](vtkIdType a, int *out) { *out = ps.id[a]; });
         break;
     }
 }
 
-}  // namespace
+} // namespace
 
 std::vector<OutputField> defaultOutputFields() {
-    return {OutputField::Velocity, OutputField::Pressure, OutputField::Density, OutputField::Type, OutputField::Id};
+    return {OutputField::Velocity, OutputField::Pressure, OutputField::Density, OutputField::Type,
+            OutputField::Id};
 }
 
 std::string fieldName(OutputField f) {
     switch (f) {
-    case OutputField::Velocity: return "Velocity";
-    case OutputField::Pressure: return "Pressure";
-    case OutputField::Density: return "Density";
-    case OutputField::Type: return "Type";
-    case OutputField::Id: return "ID";
+    case OutputField::Velocity:
+        return "Velocity";
+    case OutputField::Pressure:
+        return "Pressure";
+    case OutputField::Density:
+        return "Density";
+    case OutputField::Type:
+        return "Type";
+    case OutputField::Id:
+        return "ID";
     }
     return "?";
 }
 
-void writeVtu(const std::filesystem::path& path, const ParticleSet& ps, const std::vector<OutputField>& fields) {
+void writeVtu(const std::filesystem::path &path, const ParticleSet &ps,
+              const std::vector<OutputField> &fields) {
     const vtkIdType n = ps.size();
     vtkNew<vtkPoints> points;
     points->SetDataTypeToFloat();
     points->SetNumberOfPoints(n);
-    auto* xyz = static_cast<float*>(points->GetVoidPointer(0));
+    auto *xyz = static_cast<float *>(points->GetVoidPointer(0));
     for (vtkIdType a = 0; a < n; ++a) {
         xyz[3 * a] = static_cast<float>(ps.r[a].x());
         xyz[3 * a + 1] = static_cast<float>(ps.r[a].y());
@@ -90,15 +98,18 @@ void writeVtu(const std::filesystem::path& path, const ParticleSet& ps, const st
     vtkNew<vtkIdTypeArray> connectivity;
     offsets->SetNumberOfValues(n + 1);
     connectivity->SetNumberOfValues(n);
-    for (vtkIdType a = 0; a <= n; ++a) offsets->SetValue(a, a);
-    for (vtkIdType a = 0; a < n; ++a) connectivity->SetValue(a, a);
+    for (vtkIdType a = 0; a <= n; ++a)
+        offsets->SetValue(a, a);
+    for (vtkIdType a = 0; a < n; ++a)
+        connectivity->SetValue(a, a);
     vtkNew<vtkCellArray> cells;
     cells->SetData(offsets, connectivity);
 
     vtkNew<vtkUnstructuredGrid> grid;
     grid->SetPoints(points);
     grid->SetCells(VTK_VERTEX, cells);
-    for (OutputField f : fields) addField(grid, ps, f);
+    for (OutputField f : fields)
+        addField(grid, ps, f);
 
     std::filesystem::path tmp = path;
     tmp += ".tmp";
@@ -109,19 +120,21 @@ void writeVtu(const std::filesystem::path& path, const ParticleSet& ps, const st
     writer->EncodeAppendedDataOff();
     writer->SetCompressorTypeToNone();
     writer->SetHeaderTypeToUInt64();
-    if (writer->Write() != 1) throw std::runtime_error("VTK could not write " + tmp.string());
+    if (writer->Write() != 1)
+        throw std::runtime_error("VTK could not write " + tmp.string());
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
-    if (ec) throw std::runtime_error("cannot rename " + tmp.string() + ": " + ec.message());
+    if (ec)
+        throw std::runtime_error("cannot rename " + tmp.string() + ": " + ec.message());
 }
 
-FrameSeries::FrameSeries(const std::filesystem::path& outputDir, const std::string& name,
+FrameSeries::FrameSeries(const std::filesystem::path &outputDir, const std::string &name,
                          std::vector<OutputField> fields)
     : dir_(outputDir), fields_(std::move(fields)), pvd_(outputDir / (name + ".pvd")) {
     std::filesystem::create_directories(dir_ / "frames");
 }
 
-std::filesystem::path FrameSeries::write(const ParticleSet& ps, double t) {
+std::filesystem::path FrameSeries::write(const ParticleSet &ps, double t) {
     char file[64];
     std::snprintf(file, sizeof file, "frames/frame_%05d.vtu", frames_);
     const std::filesystem::path path = dir_ / file;
@@ -131,4 +144,4 @@ std::filesystem::path FrameSeries::write(const ParticleSet& ps, double t) {
     return path;
 }
 
-}  // namespace sph::io
+} // namespace sph::io

@@ -20,10 +20,11 @@ std::string fieldName(OutputField f);
 // Writes frames/frame_NNNNN.vtu under the output folder and keeps <name>.pvd up to date.
 class FrameSeries {
   public:
-    FrameSeries(const std::filesystem::path& outputDir, const std::string& name, std::vector<OutputField> fields);
+    FrameSeries(const std::filesystem::path &outputDir, const std::string &name,
+                std::vector<OutputField> fields);
     // Writes one frame of ps at simulated time t [s]; returns the frame's path.
-    std::filesystem::path write(const ParticleSet& ps, double t);
-    const std::filesystem::path& pvdPath() const { return pvd_.path(); }
+    std::filesystem::path write(const ParticleSet &ps, double t);
+    const std::filesystem::path &pvdPath() const { return pvd_.path(); }
     int framesWritten() const { return frames_; }
 
   private:
@@ -34,6 +35,7 @@ class FrameSeries {
 };
 
 // Writes one VTU file (through a temporary and a rename) with the given fields.
-void writeVtu(const std::filesystem::path& path, const ParticleSet& ps, const std::vector<OutputField>& fields);
+void writeVtu(const std::filesystem::path &path, const ParticleSet &ps,
+              const std::vector<OutputField> &fields);
 
-}  // namespace sph::io
+} // namespace sph::io

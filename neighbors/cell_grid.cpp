@@ -7,8 +7,9 @@
 
 namespace sph::neighbors {
 
-void CellGrid::build(const std::vector<Point>& x, double cellSize, const Box& box) {
-    if (!(cellSize > 0.0)) throw std::invalid_argument("cell size must be positive");
+void CellGrid::build(const std::vector<Point> &x, double cellSize, const Box &box) {
+    if (!(cellSize > 0.0))
+        throw std::invalid_argument("cell size must be positive");
     cellSize_ = cellSize;
     origin_ = box.lo;
     const Point extent = box.hi - box.lo;
@@ -19,7 +20,7 @@ void CellGrid::build(const std::vector<Point>& x, double cellSize, const Box& bo
     scatterPoints();
 }
 
-int CellGrid::cellIndex(const Point& p) const {
+int CellGrid::cellIndex(const Point &p) const {
     // Written so that NaN lands in cell 0 rather than in undefined behaviour.
     double fx = (p.x() - origin_.x()) / cellSize_;
     double fy = (p.y() - origin_.y()) / cellSize_;
@@ -28,17 +29,20 @@ int CellGrid::cellIndex(const Point& p) const {
     return static_cast<int>(fy) * nx_ + static_cast<int>(fx);
 }
 
-void CellGrid::countPoints(const std::vector<Point>& x) {
+void CellGrid::countPoints(const std::vector<Point> &x) {
     const int n = static_cast<int>(x.size());
     pointCell_.resize(n);
     cellStart_.assign(static_cast<size_t>(nx_) * ny_ + 1, 0);
 #pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i) pointCell_[i] = cellIndex(x[i]);
-    for (int i = 0; i < n; ++i) ++cellStart_[pointCell_[i] + 1];
+    for (int i = 0; i < n; ++i)
+        pointCell_[i] = cellIndex(x[i]);
+    for (int i = 0; i < n; ++i)
+        ++cellStart_[pointCell_[i] + 1];
 }
 
 void CellGrid::scanCounts() {
-    for (size_t c = 1; c < cellStart_.size(); ++c) cellStart_[c] += cellStart_[c - 1];
+    for (size_t c = 1; c < cellStart_.size(); ++c)
+        cellStart_[c] += cellStart_[c - 1];
 }
 
 void CellGrid::scatterPoints() {
@@ -54,4 +58,4 @@ void CellGrid::scatterPoints() {
     }
 }
 
-}  // namespace sph::neighbors
+} // namespace sph::neighbors

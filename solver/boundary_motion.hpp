@@ -15,13 +15,15 @@ struct PrescribedMotion {
 };
 
 // A smooth start to a constant velocity U: U (1 - cos(pi t / tRamp)) / 2 for t < tRamp, then U.
-inline Vec rampedVelocity(const Vec& U, Real tRamp, Real t) {
-    if (tRamp <= 0.0 || t >= tRamp) return U;
-    if (t <= 0.0) return Vec::Zero();
+inline Vec rampedVelocity(const Vec &U, Real tRamp, Real t) {
+    if (tRamp <= 0.0 || t >= tRamp)
+        return U;
+    if (t <= 0.0)
+        return Vec::Zero();
     return 0.5 * (1.0 - std::cos(M_PI * t / tRamp)) * U;
 }
 
 // Sets the velocity of every Body particle to motion.velocity(t).
-void applyBodyVelocity(const PrescribedMotion& motion, Real t, ParticleSet& ps);
+void applyBodyVelocity(const PrescribedMotion &motion, Real t, ParticleSet &ps);
 
-}  // namespace sph
+} // namespace sph

@@ -9,9 +9,9 @@ namespace sph {
 
 // P = B ((rho/rho0)^gamma - 1), B = c0^2 rho0 / gamma; c = c0 (rho/rho0)^((gamma-1)/2).
 struct TaitEos {
-    Real rho0 = 1000.0;  // reference density [kg/m^3]
-    Real c0 = 10.0;      // reference sound speed [m/s]
-    Real gamma = 7.0;    // polytropic index [-]
+    Real rho0 = 1000.0; // reference density [kg/m^3]
+    Real c0 = 10.0;     // reference sound speed [m/s]
+    Real gamma = 7.0;   // polytropic index [-]
 
     Real stiffness() const { return c0 * c0 * rho0 / gamma; }
     Real pressure(Real rho) const { return stiffness() * (std::pow(rho / rho0, gamma) - 1.0); }
@@ -23,6 +23,6 @@ struct TaitEos {
 struct ParticleSet;
 
 // Sets p, c and P/rho^2 of every particle from its density.
-void applyEquationOfState(const TaitEos& eos, ParticleSet& ps);
+void applyEquationOfState(const TaitEos &eos, ParticleSet &ps);
 
-}  // namespace sph
+} // namespace sph

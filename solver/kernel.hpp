@@ -13,13 +13,14 @@ class CubicSplineKernel {
   public:
     explicit CubicSplineKernel(Real h) : h_(h), invH_(1.0 / h), alphaD_(10.0 / (7.0 * M_PI * h * h)) {}
 
-    static constexpr Real kSupport = 2.0;  // support radius in units of h
+    static constexpr Real kSupport = 2.0; // support radius in units of h
     Real h() const { return h_; }
     Real radius() const { return kSupport * h_; }
 
     Real value(Real r) const {
         const Real q = r * invH_;
-        if (q < 1.0) return alphaD_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+        if (q < 1.0)
+            return alphaD_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
         if (q < 2.0) {
             const Real t = 2.0 - q;
             return alphaD_ * 0.25 * t * t * t;
@@ -30,7 +31,8 @@ class CubicSplineKernel {
     // dW/dr divided by r, so that grad_a W_ab = rij * gradFactor(r). Finite at r = 0.
     Real gradFactor(Real r) const {
         const Real q = r * invH_;
-        if (q < 1.0) return alphaD_ * invH_ * invH_ * (-3.0 + 2.25 * q);
+        if (q < 1.0)
+            return alphaD_ * invH_ * invH_ * (-3.0 + 2.25 * q);
         if (q < 2.0) {
             const Real t = 2.0 - q;
             return -alphaD_ * 0.75 * t * t * invH_ / r;
@@ -40,7 +42,7 @@ class CubicSplineKernel {
 
     // W(r) and gradFactor(r) together, sharing q and (2 - q); r > 0 expected for the gradient's 1/r
     // branch (at r = 0 the q < 1 branch applies).
-    void evaluate(Real r, Real& W, Real& F) const {
+    void evaluate(Real r, Real &W, Real &F) const {
         const Real q = r * invH_;
         if (q < 1.0) {
             W = alphaD_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
@@ -58,4 +60,4 @@ class CubicSplineKernel {
     Real alphaD_;
 };
 
-}  // namespace sph
+} // namespace sph

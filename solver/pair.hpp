@@ -7,37 +7,37 @@ namespace sph {
 
 // Constants of the rate terms, fixed for one evaluation.
 struct RateParams {
-    Real h = 0.0;      // smoothing length [m]
-    Real eta2 = 0.0;   // 0.01 h^2 [m^2], regularises mu_ab
-    Real alpha = 0.0;  // artificial viscosity coefficient [-]
-    Real eps = 0.0;    // XSPH coefficient [-]
-    Vec gravity = Vec::Zero();  // body force at this time [m/s^2]
+    Real h = 0.0;              // smoothing length [m]
+    Real eta2 = 0.0;           // 0.01 h^2 [m^2], regularises mu_ab
+    Real alpha = 0.0;          // artificial viscosity coefficient [-]
+    Real eps = 0.0;            // XSPH coefficient [-]
+    Vec gravity = Vec::Zero(); // body force at this time [m/s^2]
 };
 
 // Read-only view of the particles for the terms.
 struct RateInputs {
-    const ParticleSet& ps;
-    const RateParams& prm;
+    const ParticleSet &ps;
+    const RateParams &prm;
 };
 
 // Pair quantities precomputed once for all terms (PySPH style): a the destination, b the source.
 struct PairContext {
     int a;
     int b;
-    Vec rab;     // r_a - r_b [m]
-    Vec vab;     // v_a - v_b [m/s]
-    Real r2;     // |r_ab|^2 [m^2]
-    Real W;      // W(|r_ab|, h) [1/m^2]
-    Vec gradW;   // grad_a W_ab [1/m^3]
-    Real rhobarInv;  // 1 / rhobar_ab = 2 / (rho_a + rho_b) [m^3/kg]
+    Vec rab;        // r_a - r_b [m]
+    Vec vab;        // v_a - v_b [m/s]
+    Real r2;        // |r_ab|^2 [m^2]
+    Real W;         // W(|r_ab|, h) [1/m^2]
+    Vec gradW;      // grad_a W_ab [1/m^3]
+    Real rhobarInv; // 1 / rhobar_ab = 2 / (rho_a + rho_b) [m^3/kg]
 };
 
 // Rates of particle a, summed over its neighbours b.
 struct RateAccumulator {
-    Real drho = 0.0;           // continuity [kg/m^3/s]
-    Vec dv = Vec::Zero();      // momentum, without gravity [m/s^2]
-    Vec xsph = Vec::Zero();    // XSPH sum, without eps [m/s]
-    Real muMax = 0.0;          // max |mu_ab| [m/s]
+    Real drho = 0.0;        // continuity [kg/m^3/s]
+    Vec dv = Vec::Zero();   // momentum, without gravity [m/s^2]
+    Vec xsph = Vec::Zero(); // XSPH sum, without eps [m/s]
+    Real muMax = 0.0;       // max |mu_ab| [m/s]
 };
 
-}  // namespace sph
+} // namespace sph

@@ -10,36 +10,35 @@ namespace sph {
 
 // When a field's values must survive a reorder of the particles.
 enum class FieldRole {
-    State,      // the particle's state: always carried through a reorder
-    StepStart,  // copy of the state at the start of a step: carried through a reorder inside a step
-    Scratch,    // rates and derived terms, recomputed after every reorder
+    State,     // the particle's state: always carried through a reorder
+    StepStart, // copy of the state at the start of a step: carried through a reorder inside a step
+    Scratch,   // rates and derived terms, recomputed after every reorder
 };
 
 struct ParticleSet {
     // State.
-    std::vector<Vec> r;                // position [m]
-    std::vector<Vec> v;                // velocity [m/s]
-    std::vector<Real> rho;             // density [kg/m^3]
-    std::vector<Real> m;               // mass [kg]
-    std::vector<ParticleType> type;    // fluid, wall or moving body
-    std::vector<std::int32_t> id;      // stable identity across reorders
+    std::vector<Vec> r;             // position [m]
+    std::vector<Vec> v;             // velocity [m/s]
+    std::vector<Real> rho;          // density [kg/m^3]
+    std::vector<Real> m;            // mass [kg]
+    std::vector<ParticleType> type; // fluid, wall or moving body
+    std::vector<std::int32_t> id;   // stable identity across reorders
     // Copies of the state at step start (predictor-corrector).
     std::vector<Vec> rStart;
     std::vector<Vec> vStart;
     std::vector<Real> rhoStart;
     // Derived from the equation of state after every update.
-    std::vector<Real> p;               // pressure [Pa]
-    std::vector<Real> c;               // sound speed [m/s]
-    std::vector<Real> pOverRho2;       // P / rho^2 [m^2/s^2 / (kg/m^3)]
+    std::vector<Real> p;         // pressure [Pa]
+    std::vector<Real> c;         // sound speed [m/s]
+    std::vector<Real> pOverRho2; // P / rho^2 [m^2/s^2 / (kg/m^3)]
     // Rates.
-    std::vector<Vec> dvdt;             // acceleration [m/s^2]
-    std::vector<Vec> drdt;             // transport velocity (XSPH-corrected) [m/s]
-    std::vector<Real> drhodt;          // density rate [kg/m^3/s]
-    std::vector<Real> muMax;           // max_b |h v_ab . r_ab / (r_ab^2 + eta^2)| [m/s], for the time step
+    std::vector<Vec> dvdt;    // acceleration [m/s^2]
+    std::vector<Vec> drdt;    // transport velocity (XSPH-corrected) [m/s]
+    std::vector<Real> drhodt; // density rate [kg/m^3/s]
+    std::vector<Real> muMax;  // max_b |h v_ab . r_ab / (r_ab^2 + eta^2)| [m/s], for the time step
 
     // Calls f(name, role, vector) for every field: the single list that resize and reorder walk.
-    template <class Self, class F>
-    static void forEachField(Self& s, F&& f) {
+    template <class Self, class F> static void forEachField(Self &s, F &&f) {
         f("position", FieldRole::State, s.r);
         f("velocity", FieldRole::State, s.v);
         f("density", FieldRole::State, s.rho);
@@ -61,10 +60,10 @@ struct ParticleSet {
     int size() const { return static_cast<int>(r.size()); }
     void resize(int n);
     // Appends one particle with the given state; the other fields are zero.
-    void add(const Vec& position, const Vec& velocity, Real density, Real mass, ParticleType t);
+    void add(const Vec &position, const Vec &velocity, Real density, Real mass, ParticleType t);
     // Gathers every field with a role in `roles` through perm (new index k takes old perm[k]).
-    void reorder(const std::vector<int>& perm, bool carryStepStart);
+    void reorder(const std::vector<int> &perm, bool carryStepStart);
     bool isFluid(int i) const { return type[i] == ParticleType::Fluid; }
 };
 
-}  // namespace sph
+} // namespace sph

@@ -13,8 +13,7 @@ namespace {
 
 using BoundaryTerms = TermList<Continuity>;
 
-template <class Viscosity, bool withXsph>
-RatesFunction ratesFor() {
+template <class Viscosity, bool withXsph> RatesFunction ratesFor() {
     if constexpr (withXsph)
         return &computeRates<CubicSplineKernel, TermList<Continuity, Momentum<Viscosity>, Xsph, SignalSpeed>,
                              BoundaryTerms>;
@@ -23,14 +22,13 @@ RatesFunction ratesFor() {
                              BoundaryTerms>;
 }
 
-template <class Viscosity>
-RatesFunction ratesFor(bool withXsph) {
+template <class Viscosity> RatesFunction ratesFor(bool withXsph) {
     return withXsph ? ratesFor<Viscosity, true>() : ratesFor<Viscosity, false>();
 }
 
-}  // namespace
+} // namespace
 
-RatesFunction selectRatesFunction(const SolverSettings& s) {
+RatesFunction selectRatesFunction(const SolverSettings &s) {
     const bool withXsph = s.eps != 0.0;
     switch (s.viscosity) {
     case ViscosityModel::None:
@@ -41,6 +39,8 @@ RatesFunction selectRatesFunction(const SolverSettings& s) {
     return ratesFor<ArtificialViscosity>(withXsph);
 }
 
-std::string toString(ViscosityModel v) { return v == ViscosityModel::None ? "none" : "artificial"; }
+std::string toString(ViscosityModel v) {
+    return v == ViscosityModel::None ? "none" : "artificial";
+}
 
-}  // namespace sph
+} // namespace sph

@@ -12,4 +12,4 @@ using Vec = Eigen::Vector2d;
 // What a particle is; stored as a field and written to the output as `Type`.
 enum class ParticleType : std::int32_t { Fluid = 0, Wall = 1, Body = 2 };
 
-}  // namespace sph
+} // namespace sph

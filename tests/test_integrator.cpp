@@ -20,22 +20,24 @@ std::pair<Real, Real> rampError(Real cfl, int steps) {
     s.gravity = Vec(0.0, -9.81);
     s.gravityRampTime = 0.5;
     s.cfl = cfl;
-    s.eos.c0 = 0.65;  // h / c0 = 0.02 s sets dt = CFL * 0.02 s (the force limit sqrt(h/g) is larger)
+    s.eos.c0 = 0.65; // h / c0 = 0.02 s sets dt = CFL * 0.02 s (the force limit sqrt(h/g) is larger)
     s.domain = {Vec(-1, -10), Vec(1, 1)};
     ParticleSet ps;
     ps.add(Vec::Zero(), Vec::Zero(), 1000.0, 0.1, ParticleType::Fluid);
     Simulation sim(ps, s);
-    for (int k = 0; k < steps; ++k) sim.step();
+    for (int k = 0; k < steps; ++k)
+        sim.step();
     const Real t = sim.time();
     const Real T = s.gravityRampTime;
     const Real g = -9.81;
     EXPECT_LT(t, T);
     const Real v = 0.5 * g * (t - T / M_PI * std::sin(M_PI * t / T));
     const Real y = 0.5 * g * (t * t / 2.0 + (T / M_PI) * (T / M_PI) * (std::cos(M_PI * t / T) - 1.0));
-    return {std::abs(sim.particles().r[0].y() - y) / std::abs(y), std::abs(sim.particles().v[0].y() - v) / std::abs(v)};
+    return {std::abs(sim.particles().r[0].y() - y) / std::abs(y),
+            std::abs(sim.particles().v[0].y() - v) / std::abs(v)};
 }
 
-}  // namespace
+} // namespace
 
 TEST(Integrator, ConvergesAtSecondOrder) {
     // dt = CFL h / c0, so halving the CFL number halves dt; both runs cover t = 0.32 s of the 0.5 s ramp.

@@ -10,10 +10,11 @@ using sph::Vec;
 TEST(Kernel, IntegratesToOneOverThePlane) {
     const Real h = 0.013;
     const CubicSplineKernel W(h);
-    const Real d = h / 50.0;  // quadrature spacing, midpoint rule on a fine lattice
+    const Real d = h / 50.0; // quadrature spacing, midpoint rule on a fine lattice
     Real sum = 0.0;
     for (int i = -150; i < 150; ++i)
-        for (int j = -150; j < 150; ++j) sum += W.value(Vec((i + 0.5) * d, (j + 0.5) * d).norm()) * d * d;
+        for (int j = -150; j < 150; ++j)
+            sum += W.value(Vec((i + 0.5) * d, (j + 0.5) * d).norm()) * d * d;
     EXPECT_NEAR(sum, 1.0, 1e-4);
 }
 
@@ -23,7 +24,7 @@ TEST(Kernel, GradientSumVanishesOnALattice) {
     Vec sum = Vec::Zero();
     for (int i = -5; i <= 5; ++i)
         for (int j = -5; j <= 5; ++j) {
-            const Vec rab = -Vec(i * dx, j * dx);  // r_a - r_b with a at the origin
+            const Vec rab = -Vec(i * dx, j * dx); // r_a - r_b with a at the origin
             sum += W.gradFactor(rab.norm()) * rab;
         }
     EXPECT_LT(sum.norm(), 1e-9 / (dx * dx * dx));

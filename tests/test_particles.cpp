@@ -11,13 +11,15 @@ using namespace sph;
 TEST(ParticleSet, ReorderPreservesIdFieldPairs) {
     ParticleSet ps;
     for (int i = 0; i < 50; ++i)
-        ps.add(Vec(i, -i), Vec(2 * i, 3 * i), 1000.0 + i, 0.5 * i, i % 3 ? ParticleType::Fluid : ParticleType::Wall);
+        ps.add(Vec(i, -i), Vec(2 * i, 3 * i), 1000.0 + i, 0.5 * i,
+               i % 3 ? ParticleType::Fluid : ParticleType::Wall);
     for (int i = 0; i < 50; ++i) {
         ps.rStart[i] = Vec(7 * i, 0);
         ps.rhoStart[i] = 10.0 * i;
     }
     std::vector<int> perm(50);
-    for (int i = 0; i < 50; ++i) perm[i] = i;
+    for (int i = 0; i < 50; ++i)
+        perm[i] = i;
     std::shuffle(perm.begin(), perm.end(), std::mt19937(3));
     ps.reorder(perm, true);
     for (int k = 0; k < 50; ++k) {
@@ -37,7 +39,7 @@ TEST(ParticleSet, EveryFieldHasTheParticleCount) {
     ParticleSet ps;
     ps.resize(17);
     int fields = 0;
-    ParticleSet::forEachField(ps, [&](std::string_view name, FieldRole, const auto& f) {
+    ParticleSet::forEachField(ps, [&](std::string_view name, FieldRole, const auto &f) {
         EXPECT_EQ(f.size(), 17u) << name;
         ++fields;
     });

@@ -16,12 +16,14 @@ namespace {
 Real dWdr(Real r, Real h) {
     const Real q = r / h;
     const Real aD = 10.0 / (7.0 * M_PI * h * h);
-    if (q < 1.0) return aD * (-3.0 * q + 2.25 * q * q) / h;
-    if (q < 2.0) return -aD * 0.75 * (2.0 - q) * (2.0 - q) / h;
+    if (q < 1.0)
+        return aD * (-3.0 * q + 2.25 * q * q) / h;
+    if (q < 2.0)
+        return -aD * 0.75 * (2.0 - q) * (2.0 - q) / h;
     return 0.0;
 }
 
-}  // namespace
+} // namespace
 
 TEST(Rates, FiveParticleSetMatchesHandComputation) {
     const Real dx = 0.01;
@@ -30,13 +32,15 @@ TEST(Rates, FiveParticleSetMatchesHandComputation) {
     s.eps = 0.5;
     const Real h = s.h();
     ParticleSet ps;
-    const Vec pos[5] = {Vec(0, 0), Vec(dx, 0), Vec(-0.9 * dx, 0.2 * dx), Vec(0.1 * dx, 1.1 * dx), Vec(0, -dx)};
+    const Vec pos[5] = {Vec(0, 0), Vec(dx, 0), Vec(-0.9 * dx, 0.2 * dx), Vec(0.1 * dx, 1.1 * dx),
+                        Vec(0, -dx)};
     const Vec vel[5] = {Vec(0.1, 0.0), Vec(-0.2, 0.05), Vec(0.3, 0.1), Vec(0.0, -0.4), Vec(0.05, 0.2)};
     const Real rho[5] = {1000.0, 1002.0, 998.0, 1005.0, 1001.0};
-    for (int k = 0; k < 5; ++k) ps.add(pos[k], vel[k], rho[k], 0.1 * (k + 1), ParticleType::Fluid);
+    for (int k = 0; k < 5; ++k)
+        ps.add(pos[k], vel[k], rho[k], 0.1 * (k + 1), ParticleType::Fluid);
     Simulation sim(ps, s);
     sim.evaluateRates(0.0);
-    const ParticleSet& out = sim.particles();
+    const ParticleSet &out = sim.particles();
     const int a = indexOfId(out, 0);
 
     // Independent evaluation of eqs. 6-11 for particle 0.
@@ -57,7 +61,7 @@ TEST(Rates, FiveParticleSetMatchesHandComputation) {
         const Real pi = vr < 0 ? -0.1 * 0.5 * (c(rho[0]) + c(rho[b])) * mu / (0.5 * (rho[0] + rho[b])) : 0.0;
         dv -= mb * (P(rho[0]) / (rho[0] * rho[0]) + P(rho[b]) / (rho[b] * rho[b]) + pi) * gradW;
     }
-    ASSERT_GT(std::abs(drho), 1.0);  // the set is not trivially balanced
+    ASSERT_GT(std::abs(drho), 1.0); // the set is not trivially balanced
     EXPECT_NEAR(out.drhodt[a], drho, 1e-10 * std::abs(drho));
     EXPECT_NEAR(out.dvdt[a].x(), dv.x(), 1e-10 * dv.norm());
     EXPECT_NEAR(out.dvdt[a].y(), dv.y(), 1e-10 * dv.norm());
@@ -68,11 +72,13 @@ TEST(Rates, LatticeAtRestHasZeroRatesInTheInterior) {
     ParticleSet ps = lattice(15, dx, 1003.0);
     Simulation sim(ps, freeSettings(dx));
     sim.evaluateRates(0.0);
-    const ParticleSet& out = sim.particles();
-    const Real scale = 3.0 * (out.p[0] / (1003.0 * 1003.0)) * 1000.0 * dx * dx / std::pow(dx, 3);  // ~ 2 m P/rho^2 |grad W|
+    const ParticleSet &out = sim.particles();
+    const Real scale =
+        3.0 * (out.p[0] / (1003.0 * 1003.0)) * 1000.0 * dx * dx / std::pow(dx, 3); // ~ 2 m P/rho^2 |grad W|
     int interior = 0;
     for (int a = 0; a < out.size(); ++a) {
-        if (out.r[a].cwiseAbs().maxCoeff() > 4.0 * dx) continue;  // full support inside the lattice
+        if (out.r[a].cwiseAbs().maxCoeff() > 4.0 * dx)
+            continue; // full support inside the lattice
         ++interior;
         EXPECT_EQ(out.drhodt[a], 0.0);
         EXPECT_LT(out.dvdt[a].norm(), 1e-10 * scale);
@@ -93,7 +99,7 @@ TEST(Rates, PairForcesConserveMomentum) {
     s.alpha = 0.5;
     Simulation sim(ps, s);
     sim.evaluateRates(0.0);
-    const ParticleSet& out = sim.particles();
+    const ParticleSet &out = sim.particles();
     Vec total = Vec::Zero();
     Real magnitude = 0.0;
     for (int a = 0; a < out.size(); ++a) {
@@ -108,12 +114,14 @@ TEST(Rates, XsphLeavesUniformFlowUnchanged) {
     const Real dx = 0.01;
     ParticleSet ps = lattice(10, dx, 1000.0, 0.3);
     const Vec U(1.5, -0.7);
-    for (auto& v : ps.v) v = U;
+    for (auto &v : ps.v)
+        v = U;
     SolverSettings s = freeSettings(dx);
     s.eps = 0.5;
     Simulation sim(ps, s);
     sim.evaluateRates(0.0);
-    for (int a = 0; a < sim.particles().size(); ++a) EXPECT_EQ(sim.particles().drdt[a], U);
+    for (int a = 0; a < sim.particles().size(); ++a)
+        EXPECT_EQ(sim.particles().drdt[a], U);
 }
 
 TEST(Rates, XsphMovesAParticleTowardsItsNeighboursVelocity) {

@@ -25,16 +25,17 @@ inline ParticleSet lattice(int n, Real dx, Real rho, Real jitter = 0.0, unsigned
     ParticleSet ps;
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j)
-            ps.add(Vec((i - 0.5 * (n - 1)) * dx + u(rng), (j - 0.5 * (n - 1)) * dx + u(rng)), Vec::Zero(), rho,
-                   1000.0 * dx * dx, ParticleType::Fluid);
+            ps.add(Vec((i - 0.5 * (n - 1)) * dx + u(rng), (j - 0.5 * (n - 1)) * dx + u(rng)), Vec::Zero(),
+                   rho, 1000.0 * dx * dx, ParticleType::Fluid);
     return ps;
 }
 
 // Index of the particle with the given id.
-inline int indexOfId(const ParticleSet& ps, int id) {
+inline int indexOfId(const ParticleSet &ps, int id) {
     for (int a = 0; a < ps.size(); ++a)
-        if (ps.id[a] == id) return a;
+        if (ps.id[a] == id)
+            return a;
     return -1;
 }
 
-}  // namespace sph::test
+} // namespace sph::test

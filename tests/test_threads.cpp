@@ -15,26 +15,28 @@ ParticleSet runDamBreak(int threads, int steps) {
     omp_set_num_threads(threads);
     cases::RunOverrides o;
     o.resolution = 12;
-    o.filterInterval = 5;  // the MLS filter runs too
+    o.filterInterval = 5; // the MLS filter runs too
     cases::CaseSetup setup = cases::findCase("dam_break")->make(o);
     Simulation sim(std::move(setup.particles), setup.settings, setup.motion);
-    for (int k = 0; k < steps; ++k) sim.step();
+    for (int k = 0; k < steps; ++k)
+        sim.step();
     return sim.particles();
 }
 
-}  // namespace
+} // namespace
 
 TEST(Threads, OneAndTwoThreadsGiveBitwiseIdenticalParticles) {
     const ParticleSet one = runDamBreak(1, 120);
     const ParticleSet two = runDamBreak(2, 120);
     omp_set_num_threads(2);
     ASSERT_EQ(one.size(), two.size());
-    ASSERT_EQ(one.id, two.id);  // same order after the same reorders
+    ASSERT_EQ(one.id, two.id); // same order after the same reorders
     EXPECT_EQ(std::memcmp(one.r.data(), two.r.data(), one.r.size() * sizeof(Vec)), 0);
     EXPECT_EQ(std::memcmp(one.v.data(), two.v.data(), one.v.size() * sizeof(Vec)), 0);
     EXPECT_EQ(std::memcmp(one.rho.data(), two.rho.data(), one.rho.size() * sizeof(Real)), 0);
     // The run did something: the column has started to collapse.
     Real maxSpeed = 0.0;
-    for (const Vec& v : one.v) maxSpeed = std::max(maxSpeed, v.norm());
+    for (const Vec &v : one.v)
+        maxSpeed = std::max(maxSpeed, v.norm());
     EXPECT_GT(maxSpeed, 0.01);
 }

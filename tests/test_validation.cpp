@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Rows of a numeric CSV written by the run (header skipped).
-std::vector<std::vector<double>> readCsv(const fs::path& path) {
+std::vector<std::vector<double>> readCsv(const fs::path &path) {
     std::ifstream in(path);
     std::string line;
     std::getline(in, line);
@@ -28,13 +28,14 @@ std::vector<std::vector<double>> readCsv(const fs::path& path) {
         std::vector<double> row;
         std::stringstream ss(line);
         std::string cell;
-        while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
+        while (std::getline(ss, cell, ','))
+            row.push_back(std::stod(cell));
         rows.push_back(row);
     }
     return rows;
 }
 
-fs::path runDefault(const std::string& name) {
+fs::path runDefault(const std::string &name) {
     const fs::path dir = fs::temp_directory_path() / ("sph_omp_validation_" + name);
     fs::remove_all(dir);
     cases::CaseSetup setup = cases::findCase(name)->make({});
@@ -42,7 +43,7 @@ fs::path runDefault(const std::string& name) {
     return dir;
 }
 
-}  // namespace
+} // namespace
 
 // VALIDATION.md section 1: p = rho0 g (H - y) at rest. Tolerances (proposed there): pressure within 3%
 // of rho0 g H in the interior (two smoothing lengths from the walls, away from the boundary
@@ -54,15 +55,17 @@ TEST(Validation, HydrostaticTankSettlesToHydrostaticPressure) {
     double maxError = 0.0, sum2 = 0.0;
     int n = 0;
     const double margin = 2.0 * 1.3 * p.depth / p.resolution;
-    for (const auto& row : profile) {
-        if (row[1] < margin || row[0] < margin || row[0] > p.length - margin) continue;
+    for (const auto &row : profile) {
+        if (row[1] < margin || row[0] < margin || row[0] > p.length - margin)
+            continue;
         maxError = std::max(maxError, std::abs(row[4]));
         sum2 += row[4] * row[4];
         ++n;
     }
     const auto diag = readCsv(dir / "diagnostics.csv");
     double peakEnergy = 0.0;
-    for (const auto& row : diag) peakEnergy = std::max(peakEnergy, row[3]);
+    for (const auto &row : diag)
+        peakEnergy = std::max(peakEnergy, row[3]);
     const double finalEnergy = diag.back()[3];
     const double finalSpeed = diag.back()[5] / std::sqrt(9.81 * p.depth);
     std::cout << "hydrostatic: " << n << " interior particles, max |p - p_exact| / (rho0 g H) = " << maxError
@@ -81,7 +84,8 @@ TEST(Validation, HydrostaticTankSettlesToHydrostaticPressure) {
 TEST(Validation, DamBreakFrontAgainstMartinMoyce) {
     const fs::path dir = runDefault("dam_break");
     std::vector<cases::FrontSample> series;
-    for (const auto& row : readCsv(dir / "front.csv")) series.push_back({row[0], row[1]});
+    for (const auto &row : readCsv(dir / "front.csv"))
+        series.push_back({row[0], row[1]});
     const cases::FrontComparison c = cases::compareWithMartinMoyce(series);
     std::cout << "dam break: " << c.points << " table points, RMS(Z_sph - Z_exp) = " << c.rmsError
               << ", RMS relative = " << c.rmsRelativeError << ", dZ/dT = " << c.frontSpeed << " (experiment "
