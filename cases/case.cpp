@@ -8,7 +8,7 @@
 namespace sph::cases {
 namespace {
 
-double checked(const std::optional<double> &v, const char *option, double lo, double hi, double fallback) {
+double checked(const std::optional<double>& v, const char* option, double lo, double hi, double fallback) {
     if (!v)
         return fallback;
     if (!std::isfinite(*v) || *v < lo || *v > hi)
@@ -19,7 +19,7 @@ double checked(const std::optional<double> &v, const char *option, double lo, do
 
 } // namespace
 
-double resolvedResolution(const RunOverrides &o, double defaultResolution) {
+double resolvedResolution(const RunOverrides& o, double defaultResolution) {
     if (!o.resolution)
         return defaultResolution;
     if (!std::isfinite(*o.resolution) || *o.resolution < 2.0 || *o.resolution > 5000.0)
@@ -28,8 +28,8 @@ double resolvedResolution(const RunOverrides &o, double defaultResolution) {
     return *o.resolution;
 }
 
-void applyCommonOverrides(const RunOverrides &o, CaseSetup &setup) {
-    SolverSettings &s = setup.settings;
+void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
+    SolverSettings& s = setup.settings;
     s.alpha = checked(o.alpha, "--alpha", 0.0, 10.0, s.alpha);
     s.cfl = checked(o.cfl, "--cfl", 1e-4, 10.0, s.cfl);
     s.eps = checked(o.eps, "--eps", 0.0, 1.0, s.eps);

@@ -38,11 +38,11 @@ struct RunOverrides {
 class Probe {
   public:
     virtual ~Probe() = default;
-    virtual void open(const std::filesystem::path &outputDir) = 0;
+    virtual void open(const std::filesystem::path& outputDir) = 0;
     // Called after every step.
-    virtual void sample(const Simulation &sim) = 0;
+    virtual void sample(const Simulation& sim) = 0;
     // Called once at the end with the final state: writes the probe's files and summary lines.
-    virtual void finish(const Simulation &sim, std::ostream &summary) = 0;
+    virtual void finish(const Simulation& sim, std::ostream& summary) = 0;
 };
 
 struct CaseSetup {
@@ -55,6 +55,7 @@ struct CaseSetup {
     double endTime = 0.0;        // [s]
     double outputInterval = 0.0; // [s]
     std::vector<io::OutputField> outputFields = io::defaultOutputFields();
+    std::vector<io::ExtraField> extraFields;
     std::vector<std::unique_ptr<Probe>> probes;
     std::vector<std::string> notes; // case-specific lines for the configuration and summary
 };
@@ -63,15 +64,15 @@ struct CaseInfo {
     std::string name;
     std::string description;
     std::string resolutionMeaning; // what --resolution counts, e.g. "particles across the column width a"
-    std::function<CaseSetup(const RunOverrides &)> make;
+    std::function<CaseSetup(const RunOverrides&)> make;
 };
 
 // Applies the overrides common to every case (alpha, c0, CFL, eps, filter, times) to a setup whose
 // resolution-dependent parts the case has already built; checks ranges and throws
 // std::invalid_argument naming the option.
-void applyCommonOverrides(const RunOverrides &o, CaseSetup &setup);
+void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup);
 
 // Resolution to use: the override if given (checked positive), else the default.
-double resolvedResolution(const RunOverrides &o, double defaultResolution);
+double resolvedResolution(const RunOverrides& o, double defaultResolution);
 
 } // namespace sph::cases

@@ -16,9 +16,9 @@ namespace sph::cases {
 namespace {
 
 // Least-squares slope of Z over T for the samples with T in [lo, hi].
-double fittedSpeed(const std::vector<FrontSample> &s, double lo, double hi) {
+double fittedSpeed(const std::vector<FrontSample>& s, double lo, double hi) {
     double n = 0, st = 0, sz = 0, stt = 0, stz = 0;
-    for (const FrontSample &f : s) {
+    for (const FrontSample& f : s) {
         if (f.T < lo || f.T > hi)
             continue;
         n += 1;
@@ -36,12 +36,12 @@ double fittedSpeed(const std::vector<FrontSample> &s, double lo, double hi) {
 class FrontProbe : public Probe {
   public:
     FrontProbe(double a, double dx) : a_(a), dx_(dx) {}
-    void open(const std::filesystem::path &dir) override {
+    void open(const std::filesystem::path& dir) override {
         csv_ = std::make_unique<io::CsvWriter>(dir / "front.csv",
                                                std::vector<std::string>{"T", "Z", "t_s", "x_m"});
     }
-    void sample(const Simulation &sim) override {
-        const ParticleSet &ps = sim.particles();
+    void sample(const Simulation& sim) override {
+        const ParticleSet& ps = sim.particles();
         double xmax = -1e300;
         for (int a = 0; a < ps.size(); ++a)
             if (ps.isFluid(a))
@@ -55,7 +55,7 @@ class FrontProbe : public Probe {
                 nextT_ += 0.01;
         }
     }
-    void finish(const Simulation &, std::ostream &summary) override {
+    void finish(const Simulation&, std::ostream& summary) override {
         const FrontComparison c = compareWithMartinMoyce(series_);
         summary << std::setprecision(4) << "dam-break front vs Martin & Moyce Table 2 (" << c.points
                 << " points): RMS(Z_sph - Z_exp) = " << c.rmsError
@@ -71,13 +71,13 @@ class FrontProbe : public Probe {
     std::unique_ptr<io::CsvWriter> csv_;
 };
 
-CaseSetup makeDamBreak(const RunOverrides &o) {
+CaseSetup makeDamBreak(const RunOverrides& o) {
     DamBreakParams p;
     p.resolution = resolvedResolution(o, p.resolution);
     CaseSetup setup;
     setup.name = "dam_break";
     setup.resolution = p.resolution;
-    SolverSettings &s = setup.settings;
+    SolverSettings& s = setup.settings;
     const double a = p.width;
     const double g = -s.gravity.y();
     s.dx = a / p.resolution;
@@ -106,7 +106,7 @@ CaseSetup makeDamBreak(const RunOverrides &o) {
 
 } // namespace
 
-const std::vector<FrontSample> &martinMoyceTable() {
+const std::vector<FrontSample>& martinMoyceTable() {
     static const std::vector<FrontSample> table{{0.41, 1.11}, {0.84, 1.22}, {1.19, 1.44}, {1.43, 1.67},
                                                 {1.63, 1.89}, {1.83, 2.11}, {1.98, 2.33}, {2.20, 2.56},
                                                 {2.32, 2.78}, {2.51, 3.00}, {2.65, 3.22}, {2.83, 3.44},
@@ -114,13 +114,13 @@ const std::vector<FrontSample> &martinMoyceTable() {
     return table;
 }
 
-FrontComparison compareWithMartinMoyce(const std::vector<FrontSample> &series) {
+FrontComparison compareWithMartinMoyce(const std::vector<FrontSample>& series) {
     FrontComparison c;
     double sum2 = 0.0, sumRel2 = 0.0;
     std::vector<FrontSample> covered;
-    for (const FrontSample &e : martinMoyceTable()) {
+    for (const FrontSample& e : martinMoyceTable()) {
         auto hi = std::lower_bound(series.begin(), series.end(), e.T,
-                                   [](const FrontSample &s, double T) { return s.T < T; });
+                                   [](const FrontSample& s, double T) { return s.T < T; });
         if (hi == series.begin() || hi == series.end())
             continue;
         const auto lo = hi - 1;

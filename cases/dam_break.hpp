@@ -31,9 +31,9 @@ struct FrontComparison {
 };
 
 // Martin & Moyce Table 2 (a = 0.05715 m): T and Z.
-const std::vector<FrontSample> &martinMoyceTable();
+const std::vector<FrontSample>& martinMoyceTable();
 
 // Z_sph interpolated linearly in T at each table time covered by the series.
-FrontComparison compareWithMartinMoyce(const std::vector<FrontSample> &series);
+FrontComparison compareWithMartinMoyce(const std::vector<FrontSample>& series);
 
 } // namespace sph::cases

@@ -7,8 +7,8 @@
 namespace sph::cases {
 namespace {
 
-void fillLattice(ParticleSet &ps, const Vec &lo, const Vec &hi, Real dx, ParticleType t,
-                 const std::function<Real(Real)> &rhoAt) {
+void fillLattice(ParticleSet& ps, const Vec& lo, const Vec& hi, Real dx, ParticleType t,
+                 const std::function<Real(Real)>& rhoAt) {
     const int nx = static_cast<int>(std::lround((hi.x() - lo.x()) / dx));
     const int ny = static_cast<int>(std::lround((hi.y() - lo.y()) / dx));
     for (int j = 0; j < ny; ++j)
@@ -25,22 +25,22 @@ Real snapToLattice(Real length, Real dx) {
     return std::max(1.0, std::round(length / dx)) * dx;
 }
 
-Real hydrostaticDensity(const TaitEos &eos, Real g, Real ySurface, Real y) {
+Real hydrostaticDensity(const TaitEos& eos, Real g, Real ySurface, Real y) {
     return y < ySurface ? eos.density(eos.rho0 * g * (ySurface - y)) : eos.rho0;
 }
 
-void addFluidBlock(ParticleSet &ps, const Vec &lo, const Vec &hi, Real dx,
-                   const std::function<Real(Real)> &rhoAt) {
+void addFluidBlock(ParticleSet& ps, const Vec& lo, const Vec& hi, Real dx,
+                   const std::function<Real(Real)>& rhoAt) {
     fillLattice(ps, lo, hi, dx, ParticleType::Fluid, rhoAt);
 }
 
-void addBoundaryBlock(ParticleSet &ps, const Vec &lo, const Vec &hi, Real dx, ParticleType t,
-                      const std::function<Real(Real)> &rhoAt) {
+void addBoundaryBlock(ParticleSet& ps, const Vec& lo, const Vec& hi, Real dx, ParticleType t,
+                      const std::function<Real(Real)>& rhoAt) {
     fillLattice(ps, lo, hi, dx, t, rhoAt);
 }
 
-void addTankWalls(ParticleSet &ps, const Vec &lo, const Vec &hi, Real dx,
-                  const std::function<Real(Real)> &rhoAt) {
+void addTankWalls(ParticleSet& ps, const Vec& lo, const Vec& hi, Real dx,
+                  const std::function<Real(Real)>& rhoAt) {
     const Real t = kWallLayers * dx;
     addBoundaryBlock(ps, Vec(lo.x() - t, lo.y() - t), Vec(hi.x() + t, lo.y()), dx, ParticleType::Wall, rhoAt);
     addBoundaryBlock(ps, Vec(lo.x() - t, lo.y()), Vec(lo.x(), hi.y()), dx, ParticleType::Wall, rhoAt);

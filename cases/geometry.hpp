@@ -17,20 +17,20 @@ Real snapToLattice(Real length, Real dx);
 
 // Density of a particle at height y below a free surface at ySurface, in hydrostatic equilibrium
 // with gravity g: rho = EOS^-1(rho0 g (ySurface - y)), and rho0 above the surface.
-Real hydrostaticDensity(const TaitEos &eos, Real g, Real ySurface, Real y);
+Real hydrostaticDensity(const TaitEos& eos, Real g, Real ySurface, Real y);
 
 // Fills [lo, hi] with fluid particles at (lo + (i + 1/2) dx, lo + (j + 1/2) dx), density rhoAt(y),
 // mass rho dx^2.
-void addFluidBlock(ParticleSet &ps, const Vec &lo, const Vec &hi, Real dx,
-                   const std::function<Real(Real)> &rhoAt);
+void addFluidBlock(ParticleSet& ps, const Vec& lo, const Vec& hi, Real dx,
+                   const std::function<Real(Real)>& rhoAt);
 
 // Walls of kWallLayers layers around the open-topped box [lo, hi]: a floor under it (corners
 // included) and two side walls up to hi.y, each particle a dx-square outside the box.
-void addTankWalls(ParticleSet &ps, const Vec &lo, const Vec &hi, Real dx,
-                  const std::function<Real(Real)> &rhoAt);
+void addTankWalls(ParticleSet& ps, const Vec& lo, const Vec& hi, Real dx,
+                  const std::function<Real(Real)>& rhoAt);
 
 // Fills [lo, hi] with boundary particles of type t (a body or a wall block) on the dx lattice.
-void addBoundaryBlock(ParticleSet &ps, const Vec &lo, const Vec &hi, Real dx, ParticleType t,
-                      const std::function<Real(Real)> &rhoAt);
+void addBoundaryBlock(ParticleSet& ps, const Vec& lo, const Vec& hi, Real dx, ParticleType t,
+                      const std::function<Real(Real)>& rhoAt);
 
 } // namespace sph::cases

@@ -15,10 +15,10 @@ namespace {
 class PressureProfileProbe : public Probe {
   public:
     explicit PressureProfileProbe(HydrostaticTankParams p) : p_(p) {}
-    void open(const std::filesystem::path &dir) override { path_ = dir / "pressure_profile.csv"; }
-    void sample(const Simulation &) override {}
-    void finish(const Simulation &sim, std::ostream &summary) override {
-        const ParticleSet &ps = sim.particles();
+    void open(const std::filesystem::path& dir) override { path_ = dir / "pressure_profile.csv"; }
+    void sample(const Simulation&) override {}
+    void finish(const Simulation& sim, std::ostream& summary) override {
+        const ParticleSet& ps = sim.particles();
         const double rho0 = sim.settings().eos.rho0;
         const double g = -sim.settings().gravity.y();
         io::CsvWriter csv(path_, {"x", "y", "p", "p_exact", "error_over_rho0gH"});
@@ -39,13 +39,13 @@ class PressureProfileProbe : public Probe {
     std::filesystem::path path_;
 };
 
-CaseSetup makeHydrostaticTank(const RunOverrides &o) {
+CaseSetup makeHydrostaticTank(const RunOverrides& o) {
     HydrostaticTankParams p;
     p.resolution = resolvedResolution(o, p.resolution);
     CaseSetup setup;
     setup.name = "hydrostatic_tank";
     setup.resolution = p.resolution;
-    SolverSettings &s = setup.settings;
+    SolverSettings& s = setup.settings;
     s.dx = p.depth / p.resolution;
     const double g = -s.gravity.y();
     setup.referenceSpeed = std::sqrt(g * p.depth);
@@ -73,13 +73,13 @@ CaseSetup makeHydrostaticTank(const RunOverrides &o) {
 
 } // namespace
 
-HydrostaticError hydrostaticPressureError(const ParticleSet &ps, const HydrostaticTankParams &p, double rho0,
+HydrostaticError hydrostaticPressureError(const ParticleSet& ps, const HydrostaticTankParams& p, double rho0,
                                           double g, double margin) {
     HydrostaticError e;
     double sum2 = 0.0;
     const double scale = rho0 * g * p.depth;
     for (int a = 0; a < ps.size(); ++a) {
-        const Vec &x = ps.r[a];
+        const Vec& x = ps.r[a];
         if (!ps.isFluid(a) || x.y() < margin || x.x() < margin || x.x() > p.length - margin)
             continue;
         const double err = std::abs(ps.p[a] - rho0 * g * (p.depth - x.y())) / scale;

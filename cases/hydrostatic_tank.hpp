@@ -25,7 +25,7 @@ struct HydrostaticError {
 };
 
 // Interior: fluid particles at least `margin` [m] from the floor and the side walls.
-HydrostaticError hydrostaticPressureError(const ParticleSet &ps, const HydrostaticTankParams &p, double rho0,
+HydrostaticError hydrostaticPressureError(const ParticleSet& ps, const HydrostaticTankParams& p, double rho0,
                                           double g, double margin);
 
 } // namespace sph::cases

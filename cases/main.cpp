@@ -12,21 +12,21 @@ namespace {
 
 std::vector<std::string> caseNames() {
     std::vector<std::string> names;
-    for (const auto &c : sph::cases::registeredCases())
+    for (const auto& c : sph::cases::registeredCases())
         names.push_back(c.name);
     return names;
 }
 
 std::string caseList() {
     std::string out;
-    for (const auto &c : sph::cases::registeredCases())
+    for (const auto& c : sph::cases::registeredCases())
         out += "  " + c.name + ": " + c.description + "; --resolution = " + c.resolutionMeaning + "\n";
     return out;
 }
 
 } // namespace
 
-int main(int argc, char **argv) {
+int main(int argc, char** argv) {
     CLI::App app{"sph_omp: weakly compressible SPH (cubic spline, Tait EOS, artificial viscosity, XSPH, "
                  "predictor-corrector, MLS filter, dynamic boundaries) in 2D with OpenMP.\n"
                  "Threads: set OMP_NUM_THREADS. SI units throughout.\nCases:\n" +
@@ -47,9 +47,9 @@ int main(int argc, char **argv) {
     app.add_option("--output-interval", o.outputInterval,
                    "Simulated time between frames [s]; default: the case's");
     app.add_option("--alpha", o.alpha, "Artificial viscosity coefficient alpha [-]; default: the case's");
-    auto *c0 =
+    auto* c0 =
         app.add_option("--c0", o.c0, "Reference sound speed c0 [m/s]; default: c0-factor x reference speed");
-    auto *c0f = app.add_option("--c0-factor", o.c0Factor, "c0 / the case's reference speed [-]; default 10");
+    auto* c0f = app.add_option("--c0-factor", o.c0Factor, "c0 / the case's reference speed [-]; default 10");
     c0->excludes(c0f);
     app.add_option("--cfl", o.cfl, "Courant number of the Monaghan & Kos time step [-]; default 0.2");
     app.add_option("--eps", o.eps, "XSPH coefficient epsilon [-], 0 = XSPH off; default 0.5");
@@ -62,14 +62,14 @@ int main(int argc, char **argv) {
                    "MLS density filter every N steps, 0 = off; default 30");
     try {
         app.parse(argc, argv);
-    } catch (const CLI::CallForHelp &e) {
+    } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
-    } catch (const CLI::ParseError &e) {
+    } catch (const CLI::ParseError& e) {
         std::cerr << "sph_omp: error: " << e.what() << "\n";
         return 2;
     }
     if (listCases) {
-        for (const auto &c : sph::cases::registeredCases())
+        for (const auto& c : sph::cases::registeredCases())
             std::cout << c.name << "  " << c.description << "\n";
         return 0;
     }
@@ -81,10 +81,10 @@ int main(int argc, char **argv) {
         sph::cases::CaseSetup setup = sph::cases::findCase(caseName)->make(o);
         const std::string dir = output.empty() ? caseName : output;
         sph::cases::runCase(setup, dir, std::cout);
-    } catch (const std::invalid_argument &e) {
+    } catch (const std::invalid_argument& e) {
         std::cerr << "sph_omp: error: " << e.what() << "\n";
         return 2;
-    } catch (const std::exception &e) {
+    } catch (const std::exception& e) {
         std::cerr << "sph_omp: error: " << e.what() << "\n";
         return 1;
     }

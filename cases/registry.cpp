@@ -3,13 +3,13 @@
 
 namespace sph::cases {
 
-const std::vector<CaseInfo> &registeredCases() {
+const std::vector<CaseInfo>& registeredCases() {
     static const std::vector<CaseInfo> cases{damBreakCase(), hydrostaticTankCase()};
     return cases;
 }
 
-const CaseInfo *findCase(const std::string &name) {
-    for (const CaseInfo &c : registeredCases())
+const CaseInfo* findCase(const std::string& name) {
+    for (const CaseInfo& c : registeredCases())
         if (c.name == name)
             return &c;
     return nullptr;

@@ -7,9 +7,9 @@
 
 namespace sph::cases {
 
-const std::vector<CaseInfo> &registeredCases();
+const std::vector<CaseInfo>& registeredCases();
 // The case of that name, or nullptr.
-const CaseInfo *findCase(const std::string &name);
+const CaseInfo* findCase(const std::string& name);
 
 CaseInfo hydrostaticTankCase();
 CaseInfo damBreakCase();

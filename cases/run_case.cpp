@@ -29,7 +29,7 @@ double secondsSince(Clock::time_point t0) {
 // One progress line: rewritten in place on a terminal, plain lines every 10% otherwise.
 class Progress {
   public:
-    Progress(std::ostream &out, double endTime) : out_(out), endTime_(endTime), tty_(isatty(STDOUT_FILENO)) {}
+    Progress(std::ostream& out, double endTime) : out_(out), endTime_(endTime), tty_(isatty(STDOUT_FILENO)) {}
     void update(double t, long steps, double wall, bool force = false) {
         const double fraction = endTime_ > 0 ? std::min(1.0, t / endTime_) : 1.0;
         if (tty_) {
@@ -58,14 +58,14 @@ class Progress {
     }
 
   private:
-    std::ostream &out_;
+    std::ostream& out_;
     double endTime_;
     bool tty_;
     double lastWall_ = -1.0;
     double nextFraction_ = 0.0;
 };
 
-void checkStable(const Simulation &sim, const Diagnostics &d) {
+void checkStable(const Simulation& sim, const Diagnostics& d) {
     std::ostringstream where;
     where << " at t = " << sim.time() << " s, step " << sim.stepCount();
     if (sim.stepCount() > 0 && (!std::isfinite(sim.lastDt()) || !(sim.lastDt() > 0.0)))
@@ -81,8 +81,8 @@ void checkStable(const Simulation &sim, const Diagnostics &d) {
 
 } // namespace
 
-std::string effectiveConfig(const CaseSetup &setup) {
-    const SolverSettings &s = setup.settings;
+std::string effectiveConfig(const CaseSetup& setup) {
+    const SolverSettings& s = setup.settings;
     std::ostringstream out;
     out << std::setprecision(17); // the keys read back bit for bit
     out << "# sph_omp effective configuration; rerun with: sph_omp --config config.toml\n";
@@ -102,19 +102,19 @@ std::string effectiveConfig(const CaseSetup &setup) {
         << s.gravityRampTime << " s, boundary density floor rho0: " << (s.boundaryDensityFloor ? "on" : "off")
         << "\n";
     out << "# particles = " << setup.particles.size() << ", threads = " << omp_get_max_threads() << "\n";
-    for (const std::string &note : setup.notes)
+    for (const std::string& note : setup.notes)
         out << "# " << note << "\n";
     return out.str();
 }
 
-RunSummary runCase(CaseSetup &setup, const std::filesystem::path &outputDir, std::ostream &log) {
+RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std::ostream& log) {
     io::prepareOutputFolder(outputDir);
     io::writeFileAtomically(outputDir / "config.toml", effectiveConfig(setup));
-    io::FrameSeries frames(outputDir, setup.name, setup.outputFields);
+    io::FrameSeries frames(outputDir, setup.name, setup.outputFields, setup.extraFields);
     io::CsvWriter diagnostics(outputDir / "diagnostics.csv",
                               {"time_s", "step", "dt_s", "kinetic_energy_J_per_m", "max_density_deviation",
                                "max_speed_m_per_s", "particles"});
-    for (auto &probe : setup.probes)
+    for (auto& probe : setup.probes)
         probe->open(outputDir);
 
     Simulation sim(std::move(setup.particles), setup.settings, setup.motion);
@@ -143,7 +143,7 @@ RunSummary runCase(CaseSetup &setup, const std::filesystem::path &outputDir, std
         sim.step();
         if (!std::isfinite(sim.lastDt()) || !(sim.lastDt() > 0.0))
             checkStable(sim, computeDiagnostics(sim.particles(), setup.settings.eos.rho0));
-        for (auto &probe : setup.probes)
+        for (auto& probe : setup.probes)
             probe->sample(sim);
         const bool last = sim.time() >= setup.endTime - tolerance;
         if (sim.time() >= nextOutput - tolerance || last) {
@@ -160,7 +160,7 @@ RunSummary runCase(CaseSetup &setup, const std::filesystem::path &outputDir, std
     summary.wallSeconds = secondsSince(start);
 
     std::ostringstream lines;
-    for (auto &probe : setup.probes)
+    for (auto& probe : setup.probes)
         probe->finish(sim, lines);
     log << "summary: " << summary.particles << " particles, " << summary.steps << " steps, "
         << std::setprecision(4) << summary.wallSeconds << " s wall (" << summary.outputSeconds

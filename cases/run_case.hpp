@@ -20,12 +20,12 @@ struct RunSummary {
 
 // The configuration of the run as TOML: the options that reproduce it (readable by --config), and
 // the derived figures as comments.
-std::string effectiveConfig(const CaseSetup &setup);
+std::string effectiveConfig(const CaseSetup& setup);
 
 // Runs the case to its end time, writing into outputDir (created if needed): config.toml,
 // <case>.pvd with frames/, diagnostics.csv and the probes' files. Progress and the summary go to
 // `log`. Throws std::runtime_error with a one-line message if the run goes unstable; the frames and
 // rows written before stay valid.
-RunSummary runCase(CaseSetup &setup, const std::filesystem::path &outputDir, std::ostream &log);
+RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std::ostream& log);
 
 } // namespace sph::cases

@@ -7,7 +7,7 @@
 
 namespace sph::io {
 
-void writeFileAtomically(const std::filesystem::path &path, const std::string &content) {
+void writeFileAtomically(const std::filesystem::path& path, const std::string& content) {
     std::filesystem::path tmp = path;
     tmp += ".tmp";
     {
@@ -26,7 +26,7 @@ void writeFileAtomically(const std::filesystem::path &path, const std::string &c
                                  ec.message());
 }
 
-void prepareOutputFolder(const std::filesystem::path &dir) {
+void prepareOutputFolder(const std::filesystem::path& dir) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec || !std::filesystem::is_directory(dir))

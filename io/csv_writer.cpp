@@ -6,7 +6,7 @@
 
 namespace sph::io {
 
-CsvWriter::CsvWriter(const std::filesystem::path &path, const std::vector<std::string> &columns)
+CsvWriter::CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& columns)
     : path_(path), out_(path), columns_(columns.size()) {
     if (!out_)
         throw std::runtime_error("cannot write " + path.string());
@@ -16,7 +16,7 @@ CsvWriter::CsvWriter(const std::filesystem::path &path, const std::vector<std::s
     out_.flush();
 }
 
-void CsvWriter::writeRow(const std::vector<double> &values) {
+void CsvWriter::writeRow(const std::vector<double>& values) {
     if (values.size() != columns_)
         throw std::logic_error("CSV row size does not match header of " + path_.string());
     for (size_t k = 0; k < values.size(); ++k)

@@ -11,9 +11,9 @@ namespace sph::io {
 
 class CsvWriter {
   public:
-    CsvWriter(const std::filesystem::path &path, const std::vector<std::string> &columns);
-    void writeRow(const std::vector<double> &values);
-    const std::filesystem::path &path() const { return path_; }
+    CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& columns);
+    void writeRow(const std::vector<double>& values);
+    const std::filesystem::path& path() const { return path_; }
 
   private:
     std::filesystem::path path_;

@@ -8,13 +8,13 @@
 
 namespace sph::io {
 
-void PvdIndex::addFrame(double time, const std::string &relativeFile) {
+void PvdIndex::addFrame(double time, const std::string& relativeFile) {
     entries_.push_back({time, relativeFile});
     std::ostringstream xml;
     xml << "<?xml version=\"1.0\"?>\n"
         << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n";
     xml << std::setprecision(12);
-    for (const Entry &e : entries_)
+    for (const Entry& e : entries_)
         xml << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"0\" file=\"" << e.file
             << "\"/>\n";
     xml << "  </Collection>\n</VTKFile>\n";

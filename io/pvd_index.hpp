@@ -12,8 +12,8 @@ class PvdIndex {
     explicit PvdIndex(std::filesystem::path path) : path_(std::move(path)) {}
     // Adds a frame (file relative to the .pvd's folder) and rewrites the index atomically, so an
     // interrupted run leaves a valid series of the frames written so far.
-    void addFrame(double time, const std::string &relativeFile);
-    const std::filesystem::path &path() const { return path_; }
+    void addFrame(double time, const std::string& relativeFile);
+    const std::filesystem::path& path() const { return path_; }
 
   private:
     struct Entry {

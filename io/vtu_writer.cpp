@@ -19,23 +19,23 @@ namespace sph::io {
 namespace {
 
 template <class Array, class Get>
-void addPointArray(vtkUnstructuredGrid *grid, const char *name, int components, vtkIdType n, Get get) {
+void addPointArray(vtkUnstructuredGrid* grid, const char* name, int components, vtkIdType n, Get get) {
     vtkNew<Array> array;
     array->SetName(name);
     array->SetNumberOfComponents(components);
     array->SetNumberOfTuples(n);
-    auto *data = array->GetPointer(0);
+    auto* data = array->GetPointer(0);
     for (vtkIdType a = 0; a < n; ++a)
         get(a, data + a * components);
     grid->GetPointData()->AddArray(array);
 }
 
-void addField(vtkUnstructuredGrid *grid, const ParticleSet &ps, OutputField f) {
+void addField(vtkUnstructuredGrid* grid, const ParticleSet& ps, OutputField f) {
     const vtkIdType n = ps.size();
     const std::string name = fieldName(f);
     switch (f) {
     case OutputField::Velocity:
-        addPointArray<vtkFloatArray>(grid, name.c_str(), 3, n, [&](vtkIdType a, float *out) {
+        addPointArray<vtkFloatArray>(grid, name.c_str(), 3, n, [&](vtkIdType a, float* out) {
             out[0] = static_cast<float>(ps.v[a].x());
             out[1] = static_cast<float>(ps.v[a].y());
             out[2] = 0.0f;
@@ -43,18 +43,18 @@ void addField(vtkUnstructuredGrid *grid, const ParticleSet &ps, OutputField f) {
         break;
     case OutputField::Pressure:
         addPointArray<vtkFloatArray>(grid, name.c_str(), 1, n,
-                                     [&](vtkIdType a, float *out) { *out = static_cast<float>(ps.p[a]); });
+                                     [&](vtkIdType a, float* out) { *out = static_cast<float>(ps.p[a]); });
         break;
     case OutputField::Density:
         addPointArray<vtkFloatArray>(grid, name.c_str(), 1, n,
-                                     [&](vtkIdType a, float *out) { *out = static_cast<float>(ps.rho[a]); });
+                                     [&](vtkIdType a, float* out) { *out = static_cast<float>(ps.rho[a]); });
         break;
     case OutputField::Type:
         addPointArray<vtkIntArray>(grid, name.c_str(), 1, n,
-                                   [&](vtkIdType a, int *out) { *out = static_cast<int>(ps.type[a]); });
+                                   [&](vtkIdType a, int* out) { *out = static_cast<int>(ps.type[a]); });
         break;
     case OutputField::Id:
-        addPointArray<vtkIntArray>(grid, name.c_str(), 1, n, [&](vtkIdType a, int *out) { *out = ps.id[a]; });
+        addPointArray<vtkIntArray>(grid, name.c_str(), 1, n, [&](vtkIdType a, int* out) { *out = ps.id[a]; });
         break;
     }
 }
@@ -82,13 +82,13 @@ std::string fieldName(OutputField f) {
     return "?";
 }
 
-void writeVtu(const std::filesystem::path &path, const ParticleSet &ps,
-              const std::vector<OutputField> &fields) {
+void writeVtu(const std::filesystem::path& path, const ParticleSet& ps,
+              const std::vector<OutputField>& fields) {
     const vtkIdType n = ps.size();
     vtkNew<vtkPoints> points;
     points->SetDataTypeToFloat();
     points->SetNumberOfPoints(n);
-    auto *xyz = static_cast<float *>(points->GetVoidPointer(0));
+    auto* xyz = static_cast<float*>(points->GetVoidPointer(0));
     for (vtkIdType a = 0; a < n; ++a) {
         xyz[3 * a] = static_cast<float>(ps.r[a].x());
         xyz[3 * a + 1] = static_cast<float>(ps.r[a].y());
@@ -128,17 +128,17 @@ void writeVtu(const std::filesystem::path &path, const ParticleSet &ps,
         throw std::runtime_error("cannot rename " + tmp.string() + ": " + ec.message());
 }
 
-FrameSeries::FrameSeries(const std::filesystem::path &outputDir, const std::string &name,
-                         std::vector<OutputField> fields)
-    : dir_(outputDir), fields_(std::move(fields)), pvd_(outputDir / (name + ".pvd")) {
+FrameSeries::FrameSeries(const std::filesystem::path& outputDir, const std::string& name,
+                         std::vector<OutputField> fields, std::vector<ExtraField> extras)
+    : dir_(outputDir), fields_(std::move(fields)), extras_(std::move(extras)), pvd_(outputDir / (name + ".pvd")) {
     std::filesystem::create_directories(dir_ / "frames");
 }
 
-std::filesystem::path FrameSeries::write(const ParticleSet &ps, double t) {
+std::filesystem::path FrameSeries::write(const ParticleSet& ps, double t) {
     char file[64];
     std::snprintf(file, sizeof file, "frames/frame_%05d.vtu", frames_);
     const std::filesystem::path path = dir_ / file;
-    writeVtu(path, ps, fields_);
+    writeVtu(path, ps, fields_, extras_, t);
     pvd_.addFrame(t, file);
     ++frames_;
     return path;

@@ -5,6 +5,7 @@
 #include "solver/particles.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,13 @@ namespace sph::io {
 // The point fields a frame can hold (float32, except Type and ID which are int32).
 enum class OutputField { Velocity, Pressure, Density, Type, Id };
 
+// A float32 scalar field a case adds to its frames (e.g. the body-frame coordinate): fill(ps, t, out)
+// writes one value per particle.
+struct ExtraField {
+    std::string name;
+    std::function<void(const ParticleSet&, double, float*)> fill;
+};
+
 // The fields every frame carries unless the case asks for fewer.
 std::vector<OutputField> defaultOutputFields();
 std::string fieldName(OutputField f);
@@ -20,22 +28,23 @@ std::string fieldName(OutputField f);
 // Writes frames/frame_NNNNN.vtu under the output folder and keeps <name>.pvd up to date.
 class FrameSeries {
   public:
-    FrameSeries(const std::filesystem::path &outputDir, const std::string &name,
-                std::vector<OutputField> fields);
+    FrameSeries(const std::filesystem::path& outputDir, const std::string& name, std::vector<OutputField> fields,
+                std::vector<ExtraField> extras = {});
     // Writes one frame of ps at simulated time t [s]; returns the frame's path.
-    std::filesystem::path write(const ParticleSet &ps, double t);
-    const std::filesystem::path &pvdPath() const { return pvd_.path(); }
+    std::filesystem::path write(const ParticleSet& ps, double t);
+    const std::filesystem::path& pvdPath() const { return pvd_.path(); }
     int framesWritten() const { return frames_; }
 
   private:
     std::filesystem::path dir_;
     std::vector<OutputField> fields_;
+    std::vector<ExtraField> extras_;
     PvdIndex pvd_;
     int frames_ = 0;
 };
 
-// Writes one VTU file (through a temporary and a rename) with the given fields.
-void writeVtu(const std::filesystem::path &path, const ParticleSet &ps,
-              const std::vector<OutputField> &fields);
+// Writes one VTU file (through a temporary and a rename) with the given fields at time t [s].
+void writeVtu(const std::filesystem::path& path, const ParticleSet& ps, const std::vector<OutputField>& fields,
+              const std::vector<ExtraField>& extras = {}, double t = 0.0);
 
 } // namespace sph::io

@@ -3,7 +3,7 @@
 
 namespace sph::neighbors {
 
-std::vector<std::vector<int>> bruteForceNeighbors(const std::vector<Eigen::Vector2d> &x, double radius) {
+std::vector<std::vector<int>> bruteForceNeighbors(const std::vector<Eigen::Vector2d>& x, double radius) {
     const int n = static_cast<int>(x.size());
     std::vector<std::vector<int>> result(n);
     const double r2max = radius * radius;

@@ -7,7 +7,7 @@
 
 namespace sph::neighbors {
 
-void CellGrid::build(const std::vector<Point> &x, double cellSize, const Box &box) {
+void CellGrid::build(const std::vector<Point>& x, double cellSize, const Box& box) {
     if (!(cellSize > 0.0))
         throw std::invalid_argument("cell size must be positive");
     cellSize_ = cellSize;
@@ -20,7 +20,7 @@ void CellGrid::build(const std::vector<Point> &x, double cellSize, const Box &bo
     scatterPoints();
 }
 
-int CellGrid::cellIndex(const Point &p) const {
+int CellGrid::cellIndex(const Point& p) const {
     // Written so that NaN lands in cell 0 rather than in undefined behaviour.
     double fx = (p.x() - origin_.x()) / cellSize_;
     double fy = (p.y() - origin_.y()) / cellSize_;
@@ -29,7 +29,7 @@ int CellGrid::cellIndex(const Point &p) const {
     return static_cast<int>(fy) * nx_ + static_cast<int>(fx);
 }
 
-void CellGrid::countPoints(const std::vector<Point> &x) {
+void CellGrid::countPoints(const std::vector<Point>& x) {
     const int n = static_cast<int>(x.size());
     pointCell_.resize(n);
     cellStart_.assign(static_cast<size_t>(nx_) * ny_ + 1, 0);

@@ -22,10 +22,10 @@ class CellGrid {
   public:
     // cellSize must be at least the interaction radius. Points outside the box are clamped into the
     // border cells, which keeps every true neighbour in the 3x3 block (clamping is monotone).
-    void build(const std::vector<Point> &x, double cellSize, const Box &box);
+    void build(const std::vector<Point>& x, double cellSize, const Box& box);
 
     // permutation()[k] is the old index of the point that goes to position k.
-    const std::vector<int> &permutation() const { return perm_; }
+    const std::vector<int>& permutation() const { return perm_; }
     int numCellsX() const { return nx_; }
     int numCellsY() const { return ny_; }
     double cellSize() const { return cellSize_; }
@@ -35,7 +35,7 @@ class CellGrid {
 
     // Calls f(begin, end) for the three contiguous ranges (rows dy = -1, 0, 1, columns cx-1..cx+1)
     // of sorted points that may lie within cellSize of a point in cell c.
-    template <class F> void forEachNeighborRange(int c, F &&f) const {
+    template <class F> void forEachNeighborRange(int c, F&& f) const {
         const int cx = c % nx_;
         const int cy = c / nx_;
         const int x0 = cx > 0 ? cx - 1 : 0;
@@ -51,8 +51,8 @@ class CellGrid {
     }
 
   private:
-    int cellIndex(const Point &p) const;
-    void countPoints(const std::vector<Point> &x);
+    int cellIndex(const Point& p) const;
+    void countPoints(const std::vector<Point>& x);
     void scanCounts();
     void scatterPoints();
 

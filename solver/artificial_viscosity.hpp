@@ -8,7 +8,7 @@ namespace sph {
 // Pi_ab = -alpha cbar_ab mu_ab / rhobar_ab if v_ab . r_ab < 0, else 0;
 // mu_ab = h v_ab . r_ab / (r_ab^2 + eta^2), eta^2 = 0.01 h^2   (paper eqs. 10-11, Monaghan 1992)
 struct ArtificialViscosity {
-    static Real pi(const RateInputs &in, const PairContext &q, Real vr) {
+    static Real pi(const RateInputs& in, const PairContext& q, Real vr) {
         const Real mu = in.prm.h * vr / (q.r2 + in.prm.eta2);
         const Real cbar = 0.5 * (in.ps.c[q.a] + in.ps.c[q.b]);
         return vr < 0.0 ? -in.prm.alpha * cbar * mu * q.rhobarInv : 0.0;
@@ -17,7 +17,7 @@ struct ArtificialViscosity {
 
 // Inviscid momentum: Pi_ab = 0.
 struct NoViscosity {
-    static Real pi(const RateInputs &, const PairContext &, Real) { return 0.0; }
+    static Real pi(const RateInputs&, const PairContext&, Real) { return 0.0; }
 };
 
 } // namespace sph

@@ -3,7 +3,7 @@
 
 namespace sph {
 
-void applyBodyVelocity(const PrescribedMotion &motion, Real t, ParticleSet &ps) {
+void applyBodyVelocity(const PrescribedMotion& motion, Real t, ParticleSet& ps) {
     const Vec u = motion.velocity(t);
     const int n = ps.size();
 #pragma omp parallel for schedule(static)

@@ -15,7 +15,7 @@ struct PrescribedMotion {
 };
 
 // A smooth start to a constant velocity U: U (1 - cos(pi t / tRamp)) / 2 for t < tRamp, then U.
-inline Vec rampedVelocity(const Vec &U, Real tRamp, Real t) {
+inline Vec rampedVelocity(const Vec& U, Real tRamp, Real t) {
     if (tRamp <= 0.0 || t >= tRamp)
         return U;
     if (t <= 0.0)
@@ -24,6 +24,6 @@ inline Vec rampedVelocity(const Vec &U, Real tRamp, Real t) {
 }
 
 // Sets the velocity of every Body particle to motion.velocity(t).
-void applyBodyVelocity(const PrescribedMotion &motion, Real t, ParticleSet &ps);
+void applyBodyVelocity(const PrescribedMotion& motion, Real t, ParticleSet& ps);
 
 } // namespace sph

@@ -6,7 +6,7 @@
 
 namespace sph {
 
-Diagnostics computeDiagnostics(const ParticleSet &ps, Real rho0) {
+Diagnostics computeDiagnostics(const ParticleSet& ps, Real rho0) {
     Diagnostics d;
     d.particleCount = ps.size();
     for (int a = 0; a < ps.size(); ++a) {

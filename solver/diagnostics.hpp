@@ -14,6 +14,6 @@ struct Diagnostics {
 };
 
 // Serial sums, so the figures do not depend on the thread count.
-Diagnostics computeDiagnostics(const ParticleSet &ps, Real rho0);
+Diagnostics computeDiagnostics(const ParticleSet& ps, Real rho0);
 
 } // namespace sph

@@ -5,7 +5,7 @@
 
 namespace sph {
 
-void applyEquationOfState(const TaitEos &eos, ParticleSet &ps) {
+void applyEquationOfState(const TaitEos& eos, ParticleSet& ps) {
     const int n = ps.size();
     const Real B = eos.stiffness();
     const Real halfGammaMinusOne = 0.5 * (eos.gamma - 1.0);

@@ -23,6 +23,6 @@ struct TaitEos {
 struct ParticleSet;
 
 // Sets p, c and P/rho^2 of every particle from its density.
-void applyEquationOfState(const TaitEos &eos, ParticleSet &ps);
+void applyEquationOfState(const TaitEos& eos, ParticleSet& ps);
 
 } // namespace sph

@@ -42,7 +42,7 @@ class CubicSplineKernel {
 
     // W(r) and gradFactor(r) together, sharing q and (2 - q); r > 0 expected for the gradient's 1/r
     // branch (at r = 0 the q < 1 branch applies).
-    void evaluate(Real r, Real &W, Real &F) const {
+    void evaluate(Real r, Real& W, Real& F) const {
         const Real q = r * invH_;
         if (q < 1.0) {
             W = alphaD_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);

@@ -10,12 +10,12 @@ namespace {
 // Reciprocal condition number below which A_a is treated as singular (coordinates scaled by h).
 constexpr Real kMinRcond = 1e-4;
 
-Real filteredDensity(const ParticleSet &ps, const neighbors::CellGrid &grid, const CubicSplineKernel &kernel,
+Real filteredDensity(const ParticleSet& ps, const neighbors::CellGrid& grid, const CubicSplineKernel& kernel,
                      int a) {
     const Real support2 = kernel.radius() * kernel.radius();
     const Real invH = 1.0 / kernel.h();
     Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-    auto forNeighbors = [&](auto &&f) {
+    auto forNeighbors = [&](auto&& f) {
         grid.forEachNeighborRange(grid.cellOf(a), [&](int begin, int end) {
             for (int b = begin; b < end; ++b) {
                 const Vec rab = ps.r[a] - ps.r[b];
@@ -25,7 +25,7 @@ Real filteredDensity(const ParticleSet &ps, const neighbors::CellGrid &grid, con
             }
         });
     };
-    forNeighbors([&](int b, const Vec &x, Real W) {
+    forNeighbors([&](int b, const Vec& x, Real W) {
         const Eigen::Vector3d basis(1.0, x.x(), x.y());
         A.noalias() += (W * ps.m[b] / ps.rho[b]) * (basis * basis.transpose());
     });
@@ -33,14 +33,14 @@ Real filteredDensity(const ParticleSet &ps, const neighbors::CellGrid &grid, con
     if (lu.rcond() > kMinRcond) {
         const Eigen::Vector3d beta = lu.solve(Eigen::Vector3d(1.0, 0.0, 0.0));
         Real rho = 0.0;
-        forNeighbors([&](int b, const Vec &x, Real W) {
+        forNeighbors([&](int b, const Vec& x, Real W) {
             rho += ps.m[b] * (beta[0] + beta[1] * x.x() + beta[2] * x.y()) * W;
         });
         return rho;
     }
     Real mass = 0.0;
     Real volume = 0.0;
-    forNeighbors([&](int b, const Vec &, Real W) {
+    forNeighbors([&](int b, const Vec&, Real W) {
         mass += ps.m[b] * W;
         volume += ps.m[b] / ps.rho[b] * W;
     });
@@ -49,7 +49,7 @@ Real filteredDensity(const ParticleSet &ps, const neighbors::CellGrid &grid, con
 
 } // namespace
 
-void filterDensityMls(ParticleSet &ps, const neighbors::CellGrid &grid, const CubicSplineKernel &kernel) {
+void filterDensityMls(ParticleSet& ps, const neighbors::CellGrid& grid, const CubicSplineKernel& kernel) {
     const int n = ps.size();
     std::vector<Real> filtered(n);
 #pragma omp parallel for schedule(static)

@@ -11,6 +11,6 @@ namespace sph {
 // beta = A^-1 (1,0,0)^T, A = sum_b W_ab (m_b/rho_b) [1 x y; x x^2 xy; y xy y^2]_ab   (paper eqs. 16-18).
 // Applied to fluid particles only; where A is near-singular (few neighbours, spray) the zeroth-order
 // Shepard correction sum_b m_b W_ab / sum_b (m_b/rho_b) W_ab is used instead.
-void filterDensityMls(ParticleSet &ps, const neighbors::CellGrid &grid, const CubicSplineKernel &kernel);
+void filterDensityMls(ParticleSet& ps, const neighbors::CellGrid& grid, const CubicSplineKernel& kernel);
 
 } // namespace sph

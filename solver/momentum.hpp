@@ -8,7 +8,7 @@ namespace sph {
 // d v_a / dt = - sum_b m_b (P_a/rho_a^2 + P_b/rho_b^2 + Pi_ab) grad_a W_ab + g   (paper eqs. 8-9);
 // gravity is added once per particle by the rates driver.
 template <class Viscosity> struct Momentum {
-    static void accumulate(const RateInputs &in, const PairContext &q, RateAccumulator &acc) {
+    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& acc) {
         const Real vr = q.vab.dot(q.rab);
         const Real pi = Viscosity::pi(in, q, vr);
         acc.dv -= in.ps.m[q.b] * (in.ps.pOverRho2[q.a] + in.ps.pOverRho2[q.b] + pi) * q.gradW;

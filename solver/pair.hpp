@@ -16,8 +16,8 @@ struct RateParams {
 
 // Read-only view of the particles for the terms.
 struct RateInputs {
-    const ParticleSet &ps;
-    const RateParams &prm;
+    const ParticleSet& ps;
+    const RateParams& prm;
 };
 
 // Pair quantities precomputed once for all terms (PySPH style): a the destination, b the source.

@@ -4,10 +4,10 @@
 namespace sph {
 
 void ParticleSet::resize(int n) {
-    forEachField(*this, [n](std::string_view, FieldRole, auto &field) { field.resize(n); });
+    forEachField(*this, [n](std::string_view, FieldRole, auto& field) { field.resize(n); });
 }
 
-void ParticleSet::add(const Vec &position, const Vec &velocity, Real density, Real mass, ParticleType t) {
+void ParticleSet::add(const Vec& position, const Vec& velocity, Real density, Real mass, ParticleType t) {
     const int n = size();
     resize(n + 1);
     r[n] = position;
@@ -18,9 +18,9 @@ void ParticleSet::add(const Vec &position, const Vec &velocity, Real density, Re
     id[n] = n;
 }
 
-void ParticleSet::reorder(const std::vector<int> &perm, bool carryStepStart) {
+void ParticleSet::reorder(const std::vector<int>& perm, bool carryStepStart) {
     const int n = static_cast<int>(perm.size());
-    forEachField(*this, [&](std::string_view, FieldRole role, auto &field) {
+    forEachField(*this, [&](std::string_view, FieldRole role, auto& field) {
         if (role == FieldRole::Scratch || (role == FieldRole::StepStart && !carryStepStart))
             return;
         std::decay_t<decltype(field)> sorted(n);

@@ -38,7 +38,7 @@ struct ParticleSet {
     std::vector<Real> muMax;  // max_b |h v_ab . r_ab / (r_ab^2 + eta^2)| [m/s], for the time step
 
     // Calls f(name, role, vector) for every field: the single list that resize and reorder walk.
-    template <class Self, class F> static void forEachField(Self &s, F &&f) {
+    template <class Self, class F> static void forEachField(Self& s, F&& f) {
         f("position", FieldRole::State, s.r);
         f("velocity", FieldRole::State, s.v);
         f("density", FieldRole::State, s.rho);
@@ -60,9 +60,9 @@ struct ParticleSet {
     int size() const { return static_cast<int>(r.size()); }
     void resize(int n);
     // Appends one particle with the given state; the other fields are zero.
-    void add(const Vec &position, const Vec &velocity, Real density, Real mass, ParticleType t);
+    void add(const Vec& position, const Vec& velocity, Real density, Real mass, ParticleType t);
     // Gathers every field with a role in `roles` through perm (new index k takes old perm[k]).
-    void reorder(const std::vector<int> &perm, bool carryStepStart);
+    void reorder(const std::vector<int>& perm, bool carryStepStart);
     bool isFluid(int i) const { return type[i] == ParticleType::Fluid; }
 };
 

@@ -10,16 +10,16 @@ namespace sph {
 
 // A compile-time list of physics terms, each with a static accumulate(inputs, pair, accumulator).
 template <class... Terms> struct TermList {
-    static void accumulate(const RateInputs &in, const PairContext &q, RateAccumulator &acc) {
+    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& acc) {
         (Terms::accumulate(in, q, acc), ...);
     }
 };
 
 // Sums the terms over the neighbours (within the kernel support, b = a included) of particle a.
 template <class Kernel, class Terms>
-RateAccumulator sumOverNeighbors(const RateInputs &in, const neighbors::CellGrid &grid, const Kernel &kernel,
+RateAccumulator sumOverNeighbors(const RateInputs& in, const neighbors::CellGrid& grid, const Kernel& kernel,
                                  int a) {
-    const ParticleSet &ps = in.ps;
+    const ParticleSet& ps = in.ps;
     const Real support2 = kernel.radius() * kernel.radius();
     const Vec ra = ps.r[a];
     const Vec va = ps.v[a];
@@ -43,8 +43,8 @@ RateAccumulator sumOverNeighbors(const RateInputs &in, const neighbors::CellGrid
 // particles (dynamic boundary condition) BoundaryTerms; each particle writes only its own rates.
 // drdt = v_a + eps * XSPH sum for fluid, the prescribed velocity v_a for boundary particles.
 template <class Kernel, class FluidTerms, class BoundaryTerms>
-void computeRates(ParticleSet &ps, const neighbors::CellGrid &grid, const Kernel &kernel,
-                  const RateParams &prm) {
+void computeRates(ParticleSet& ps, const neighbors::CellGrid& grid, const Kernel& kernel,
+                  const RateParams& prm) {
     const RateInputs in{ps, prm};
     const int n = ps.size();
 #pragma omp parallel for schedule(static)

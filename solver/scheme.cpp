@@ -28,7 +28,7 @@ template <class Viscosity> RatesFunction ratesFor(bool withXsph) {
 
 } // namespace
 
-RatesFunction selectRatesFunction(const SolverSettings &s) {
+RatesFunction selectRatesFunction(const SolverSettings& s) {
     const bool withXsph = s.eps != 0.0;
     switch (s.viscosity) {
     case ViscosityModel::None:

@@ -8,12 +8,12 @@
 
 namespace sph {
 
-using RatesFunction = void (*)(ParticleSet &, const neighbors::CellGrid &, const CubicSplineKernel &,
-                               const RateParams &);
+using RatesFunction = void (*)(ParticleSet&, const neighbors::CellGrid&, const CubicSplineKernel&,
+                               const RateParams&);
 
 // Picks the rates pass for the viscosity model and XSPH switch of the settings: fluid particles get
 // continuity, momentum with the viscosity policy, XSPH only when eps > 0, and the signal speed of
 // the time step; boundary particles get continuity only.
-RatesFunction selectRatesFunction(const SolverSettings &s);
+RatesFunction selectRatesFunction(const SolverSettings& s);
 
 } // namespace sph

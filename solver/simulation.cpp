@@ -15,7 +15,7 @@ constexpr Real kSkinOverH = 0.1;
 
 } // namespace
 
-Simulation::Simulation(ParticleSet particles, const SolverSettings &settings,
+Simulation::Simulation(ParticleSet particles, const SolverSettings& settings,
                        std::optional<PrescribedMotion> motion)
     : ps_(std::move(particles)), settings_(settings), motion_(std::move(motion)), kernel_(settings.h()),
       rates_(selectRatesFunction(settings)), skin_(kSkinOverH * settings.h()) {

@@ -15,7 +15,7 @@ namespace sph {
 
 class Simulation {
   public:
-    Simulation(ParticleSet particles, const SolverSettings &settings,
+    Simulation(ParticleSet particles, const SolverSettings& settings,
                std::optional<PrescribedMotion> motion = std::nullopt);
 
     // Advances one time step (paper eqs. 13-15, the SPHysics predictor-corrector):
@@ -28,11 +28,11 @@ class Simulation {
     // rebuilt inside the step only when particles have moved more than half the skin.
     void step();
 
-    const ParticleSet &particles() const { return ps_; }
-    ParticleSet &particles() { return ps_; }
-    const SolverSettings &settings() const { return settings_; }
-    const CubicSplineKernel &kernel() const { return kernel_; }
-    const neighbors::CellGrid &grid() const { return grid_; }
+    const ParticleSet& particles() const { return ps_; }
+    ParticleSet& particles() { return ps_; }
+    const SolverSettings& settings() const { return settings_; }
+    const CubicSplineKernel& kernel() const { return kernel_; }
+    const neighbors::CellGrid& grid() const { return grid_; }
     Real time() const { return time_; }
     Real lastDt() const { return dt_; }
     long stepCount() const { return steps_; }

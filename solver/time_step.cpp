@@ -7,7 +7,7 @@
 
 namespace sph {
 
-Real computeTimeStep(const ParticleSet &ps, Real h, Real c0, Real cfl) {
+Real computeTimeStep(const ParticleSet& ps, Real h, Real c0, Real cfl) {
     const int n = ps.size();
     Real dtForce = std::numeric_limits<Real>::infinity();
     Real dtSound = h / c0;

@@ -34,7 +34,7 @@ TEST(BoundaryMotion, BodyParticlesFollowTheIntegratedRamp) {
         sim.step();
     const Real t = sim.time();
     const Vec shift = 0.5 * U * (t - T / M_PI * std::sin(M_PI * t / T));
-    const ParticleSet &out = sim.particles();
+    const ParticleSet& out = sim.particles();
     for (int a = 0; a < out.size(); ++a) {
         if (out.type[a] == ParticleType::Wall) {
             EXPECT_EQ(out.r[a], Vec(0.5, 0.5));

@@ -12,11 +12,11 @@ using namespace sph::neighbors;
 namespace {
 
 // Neighbours (within radius) of every input point found through the grid, in input indices.
-std::vector<std::vector<int>> gridNeighbors(const std::vector<Point> &x, double radius, const Box &box,
+std::vector<std::vector<int>> gridNeighbors(const std::vector<Point>& x, double radius, const Box& box,
                                             double cellSize) {
     CellGrid grid;
     grid.build(x, cellSize, box);
-    const auto &perm = grid.permutation();
+    const auto& perm = grid.permutation();
     std::vector<Point> sorted(x.size());
     for (size_t k = 0; k < x.size(); ++k)
         sorted[k] = x[perm[k]];
@@ -27,12 +27,12 @@ std::vector<std::vector<int>> gridNeighbors(const std::vector<Point> &x, double 
                 if ((sorted[k] - sorted[b]).squaredNorm() < radius * radius)
                     result[perm[k]].push_back(perm[b]);
         });
-    for (auto &list : result)
+    for (auto& list : result)
         std::sort(list.begin(), list.end());
     return result;
 }
 
-void expectMatchesBruteForce(const std::vector<Point> &x, double radius, const Box &box, double cellSize) {
+void expectMatchesBruteForce(const std::vector<Point>& x, double radius, const Box& box, double cellSize) {
     EXPECT_EQ(gridNeighbors(x, radius, box, cellSize), bruteForceNeighbors(x, radius));
 }
 
@@ -42,7 +42,7 @@ TEST(CellGrid, RandomPointsMatchBruteForce) {
     std::mt19937 rng(42);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     std::vector<Point> x(800);
-    for (auto &p : x)
+    for (auto& p : x)
         p = Point(u(rng), 0.5 * u(rng));
     expectMatchesBruteForce(x, 0.05, {Point(0, 0), Point(1, 0.5)}, 0.05);
     expectMatchesBruteForce(x, 0.05, {Point(0, 0), Point(1, 0.5)}, 0.07); // padded cells
@@ -69,7 +69,7 @@ TEST(CellGrid, PermutationIsAStableCountingSortByCell) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     std::vector<Point> x(300);
-    for (auto &p : x)
+    for (auto& p : x)
         p = Point(u(rng), u(rng));
     CellGrid grid;
     grid.build(x, 0.1, {Point(0, 0), Point(1, 1)});

@@ -31,9 +31,9 @@ TEST(Output, FrameRoundTripsThroughVtkReader) {
     series.write(ps, 0.0);
     series.write(ps, 0.125);
 
-    vtkXMLDataElement *root = vtkXMLUtilities::ReadElementFromFile(series.pvdPath().string().c_str());
+    vtkXMLDataElement* root = vtkXMLUtilities::ReadElementFromFile(series.pvdPath().string().c_str());
     ASSERT_NE(root, nullptr);
-    vtkXMLDataElement *collection = root->FindNestedElementWithName("Collection");
+    vtkXMLDataElement* collection = root->FindNestedElementWithName("Collection");
     ASSERT_NE(collection, nullptr);
     ASSERT_EQ(collection->GetNumberOfNestedElements(), 2);
     EXPECT_DOUBLE_EQ(std::stod(collection->GetNestedElement(1)->GetAttribute("timestep")), 0.125);
@@ -43,18 +43,18 @@ TEST(Output, FrameRoundTripsThroughVtkReader) {
     vtkNew<vtkXMLUnstructuredGridReader> reader;
     reader->SetFileName(frame.string().c_str());
     reader->Update();
-    vtkUnstructuredGrid *grid = reader->GetOutput();
+    vtkUnstructuredGrid* grid = reader->GetOutput();
     ASSERT_EQ(grid->GetNumberOfPoints(), 10);
     EXPECT_EQ(grid->GetNumberOfCells(), 10);
-    auto *velocity = vtkFloatArray::SafeDownCast(grid->GetPointData()->GetArray("Velocity"));
+    auto* velocity = vtkFloatArray::SafeDownCast(grid->GetPointData()->GetArray("Velocity"));
     ASSERT_NE(velocity, nullptr);
     EXPECT_EQ(velocity->GetNumberOfComponents(), 3);
     EXPECT_FLOAT_EQ(velocity->GetComponent(3, 0), 3.0f);
     EXPECT_FLOAT_EQ(velocity->GetComponent(3, 2), 0.0f);
-    auto *pressure = vtkFloatArray::SafeDownCast(grid->GetPointData()->GetArray("Pressure"));
+    auto* pressure = vtkFloatArray::SafeDownCast(grid->GetPointData()->GetArray("Pressure"));
     ASSERT_NE(pressure, nullptr);
     EXPECT_FLOAT_EQ(pressure->GetValue(4), 20.0f);
-    auto *type = vtkIntArray::SafeDownCast(grid->GetPointData()->GetArray("Type"));
+    auto* type = vtkIntArray::SafeDownCast(grid->GetPointData()->GetArray("Type"));
     ASSERT_NE(type, nullptr);
     EXPECT_EQ(type->GetValue(8), static_cast<int>(ParticleType::Body));
     ASSERT_NE(grid->GetPointData()->GetArray("Density"), nullptr);

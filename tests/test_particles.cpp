@@ -39,7 +39,7 @@ TEST(ParticleSet, EveryFieldHasTheParticleCount) {
     ParticleSet ps;
     ps.resize(17);
     int fields = 0;
-    ParticleSet::forEachField(ps, [&](std::string_view name, FieldRole, const auto &f) {
+    ParticleSet::forEachField(ps, [&](std::string_view name, FieldRole, const auto& f) {
         EXPECT_EQ(f.size(), 17u) << name;
         ++fields;
     });

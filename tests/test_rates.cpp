@@ -40,7 +40,7 @@ TEST(Rates, FiveParticleSetMatchesHandComputation) {
         ps.add(pos[k], vel[k], rho[k], 0.1 * (k + 1), ParticleType::Fluid);
     Simulation sim(ps, s);
     sim.evaluateRates(0.0);
-    const ParticleSet &out = sim.particles();
+    const ParticleSet& out = sim.particles();
     const int a = indexOfId(out, 0);
 
     // Independent evaluation of eqs. 6-11 for particle 0.
@@ -72,7 +72,7 @@ TEST(Rates, LatticeAtRestHasZeroRatesInTheInterior) {
     ParticleSet ps = lattice(15, dx, 1003.0);
     Simulation sim(ps, freeSettings(dx));
     sim.evaluateRates(0.0);
-    const ParticleSet &out = sim.particles();
+    const ParticleSet& out = sim.particles();
     const Real scale =
         3.0 * (out.p[0] / (1003.0 * 1003.0)) * 1000.0 * dx * dx / std::pow(dx, 3); // ~ 2 m P/rho^2 |grad W|
     int interior = 0;
@@ -99,7 +99,7 @@ TEST(Rates, PairForcesConserveMomentum) {
     s.alpha = 0.5;
     Simulation sim(ps, s);
     sim.evaluateRates(0.0);
-    const ParticleSet &out = sim.particles();
+    const ParticleSet& out = sim.particles();
     Vec total = Vec::Zero();
     Real magnitude = 0.0;
     for (int a = 0; a < out.size(); ++a) {
@@ -114,7 +114,7 @@ TEST(Rates, XsphLeavesUniformFlowUnchanged) {
     const Real dx = 0.01;
     ParticleSet ps = lattice(10, dx, 1000.0, 0.3);
     const Vec U(1.5, -0.7);
-    for (auto &v : ps.v)
+    for (auto& v : ps.v)
         v = U;
     SolverSettings s = freeSettings(dx);
     s.eps = 0.5;

@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 class CaseSmoke : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CaseSmoke, RunsAFewStepsAndWritesAReadableSeries) {
-    const cases::CaseInfo *info = cases::findCase(GetParam());
+    const cases::CaseInfo* info = cases::findCase(GetParam());
     ASSERT_NE(info, nullptr);
     cases::RunOverrides o;
     o.resolution = 8;
@@ -38,27 +38,27 @@ TEST_P(CaseSmoke, RunsAFewStepsAndWritesAReadableSeries) {
     EXPECT_TRUE(fs::exists(dir / "config.toml"));
     EXPECT_TRUE(fs::exists(dir / "diagnostics.csv"));
 
-    vtkXMLDataElement *root =
+    vtkXMLDataElement* root =
         vtkXMLUtilities::ReadElementFromFile((dir / (GetParam() + ".pvd")).string().c_str());
     ASSERT_NE(root, nullptr);
-    vtkXMLDataElement *collection = root->FindNestedElementWithName("Collection");
+    vtkXMLDataElement* collection = root->FindNestedElementWithName("Collection");
     ASSERT_NE(collection, nullptr);
     const int frames = collection->GetNumberOfNestedElements();
     EXPECT_EQ(frames, summary.frames);
     EXPECT_GE(frames, 3);
     double previous = -1.0;
     for (int k = 0; k < frames; ++k) {
-        vtkXMLDataElement *ds = collection->GetNestedElement(k);
+        vtkXMLDataElement* ds = collection->GetNestedElement(k);
         const double t = std::stod(ds->GetAttribute("timestep"));
         EXPECT_GT(t, previous);
         previous = t;
         vtkNew<vtkXMLUnstructuredGridReader> reader;
         reader->SetFileName((dir / ds->GetAttribute("file")).string().c_str());
         reader->Update();
-        vtkUnstructuredGrid *grid = reader->GetOutput();
+        vtkUnstructuredGrid* grid = reader->GetOutput();
         ASSERT_EQ(grid->GetNumberOfPoints(), particles) << "frame " << k;
-        for (const char *name : {"Velocity", "Pressure", "Density", "Type", "ID"}) {
-            vtkDataArray *array = grid->GetPointData()->GetArray(name);
+        for (const char* name : {"Velocity", "Pressure", "Density", "Type", "ID"}) {
+            vtkDataArray* array = grid->GetPointData()->GetArray(name);
             ASSERT_NE(array, nullptr) << name;
             EXPECT_EQ(array->GetNumberOfTuples(), particles) << name;
         }
@@ -70,7 +70,7 @@ TEST_P(CaseSmoke, RunsAFewStepsAndWritesAReadableSeries) {
 
 INSTANTIATE_TEST_SUITE_P(AllCases, CaseSmoke, ::testing::ValuesIn([] {
                              std::vector<std::string> names;
-                             for (const auto &c : cases::registeredCases())
+                             for (const auto& c : cases::registeredCases())
                                  names.push_back(c.name);
                              return names;
                          }()));

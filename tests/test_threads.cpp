@@ -36,7 +36,7 @@ TEST(Threads, OneAndTwoThreadsGiveBitwiseIdenticalParticles) {
     EXPECT_EQ(std::memcmp(one.rho.data(), two.rho.data(), one.rho.size() * sizeof(Real)), 0);
     // The run did something: the column has started to collapse.
     Real maxSpeed = 0.0;
-    for (const Vec &v : one.v)
+    for (const Vec& v : one.v)
         maxSpeed = std::max(maxSpeed, v.norm());
     EXPECT_GT(maxSpeed, 0.01);
 }

@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Rows of a numeric CSV written by the run (header skipped).
-std::vector<std::vector<double>> readCsv(const fs::path &path) {
+std::vector<std::vector<double>> readCsv(const fs::path& path) {
     std::ifstream in(path);
     std::string line;
     std::getline(in, line);
@@ -35,7 +35,7 @@ std::vector<std::vector<double>> readCsv(const fs::path &path) {
     return rows;
 }
 
-fs::path runDefault(const std::string &name) {
+fs::path runDefault(const std::string& name) {
     const fs::path dir = fs::temp_directory_path() / ("sph_omp_validation_" + name);
     fs::remove_all(dir);
     cases::CaseSetup setup = cases::findCase(name)->make({});
@@ -55,7 +55,7 @@ TEST(Validation, HydrostaticTankSettlesToHydrostaticPressure) {
     double maxError = 0.0, sum2 = 0.0;
     int n = 0;
     const double margin = 2.0 * 1.3 * p.depth / p.resolution;
-    for (const auto &row : profile) {
+    for (const auto& row : profile) {
         if (row[1] < margin || row[0] < margin || row[0] > p.length - margin)
             continue;
         maxError = std::max(maxError, std::abs(row[4]));
@@ -64,7 +64,7 @@ TEST(Validation, HydrostaticTankSettlesToHydrostaticPressure) {
     }
     const auto diag = readCsv(dir / "diagnostics.csv");
     double peakEnergy = 0.0;
-    for (const auto &row : diag)
+    for (const auto& row : diag)
         peakEnergy = std::max(peakEnergy, row[3]);
     const double finalEnergy = diag.back()[3];
     const double finalSpeed = diag.back()[5] / std::sqrt(9.81 * p.depth);
@@ -84,7 +84,7 @@ TEST(Validation, HydrostaticTankSettlesToHydrostaticPressure) {
 TEST(Validation, DamBreakFrontAgainstMartinMoyce) {
     const fs::path dir = runDefault("dam_break");
     std::vector<cases::FrontSample> series;
-    for (const auto &row : readCsv(dir / "front.csv"))
+    for (const auto& row : readCsv(dir / "front.csv"))
         series.push_back({row[0], row[1]});
     const cases::FrontComparison c = cases::compareWithMartinMoyce(series);
     std::cout << "dam break: " << c.points << " table points, RMS(Z_sph - Z_exp) = " << c.rmsError
