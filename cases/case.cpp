@@ -9,8 +9,7 @@ namespace sph::cases {
 namespace {
 
 double checked(const std::optional<double>& v, const char* option, double lo, double hi, double fallback) {
-    if (!v)
-        return fallback;
+    if (!v) return fallback;
     if (!std::isfinite(*v) || *v < lo || *v > hi)
         throw std::invalid_argument(std::string(option) + " must be in [" + std::to_string(lo) + ", " +
                                     std::to_string(hi) + "], got " + std::to_string(*v));
@@ -20,8 +19,7 @@ double checked(const std::optional<double>& v, const char* option, double lo, do
 } // namespace
 
 double resolvedResolution(const RunOverrides& o, double defaultResolution) {
-    if (!o.resolution)
-        return defaultResolution;
+    if (!o.resolution) return defaultResolution;
     if (!std::isfinite(*o.resolution) || *o.resolution < 2.0 || *o.resolution > 5000.0)
         throw std::invalid_argument("--resolution must be in [2, 5000] particles, got " +
                                     std::to_string(*o.resolution));
@@ -33,16 +31,12 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     s.alpha = checked(o.alpha, "--alpha", 0.0, 10.0, s.alpha);
     s.cfl = checked(o.cfl, "--cfl", 1e-4, 10.0, s.cfl);
     s.eps = checked(o.eps, "--eps", 0.0, 1.0, s.eps);
-    if (o.c0 && o.c0Factor)
-        throw std::invalid_argument("--c0 and --c0-factor exclude each other");
-    if (o.c0Factor)
-        s.eos.c0 = checked(o.c0Factor, "--c0-factor", 0.1, 1000.0, 0.0) * setup.referenceSpeed;
+    if (o.c0 && o.c0Factor) throw std::invalid_argument("--c0 and --c0-factor exclude each other");
+    if (o.c0Factor) s.eos.c0 = checked(o.c0Factor, "--c0-factor", 0.1, 1000.0, 0.0) * setup.referenceSpeed;
     s.eos.c0 = checked(o.c0, "--c0", 1e-3, 1e6, s.eos.c0);
-    if (o.viscosity)
-        s.viscosity = *o.viscosity;
+    if (o.viscosity) s.viscosity = *o.viscosity;
     if (o.filterInterval) {
-        if (*o.filterInterval < 0)
-            throw std::invalid_argument("--filter-interval must be >= 0 steps");
+        if (*o.filterInterval < 0) throw std::invalid_argument("--filter-interval must be >= 0 steps");
         s.filterInterval = *o.filterInterval;
     }
     setup.endTime = checked(o.endTime, "--end-time", 0.0, 1e6, setup.endTime);

@@ -19,8 +19,7 @@ namespace {
 double fittedSpeed(const std::vector<FrontSample>& s, double lo, double hi) {
     double n = 0, st = 0, sz = 0, stt = 0, stz = 0;
     for (const FrontSample& f : s) {
-        if (f.T < lo || f.T > hi)
-            continue;
+        if (f.T < lo || f.T > hi) continue;
         n += 1;
         st += f.T;
         sz += f.Z;
@@ -44,15 +43,13 @@ class FrontProbe : public Probe {
         const ParticleSet& ps = sim.particles();
         double xmax = -1e300;
         for (int a = 0; a < ps.size(); ++a)
-            if (ps.isFluid(a))
-                xmax = std::max(xmax, ps.r[a].x());
+            if (ps.isFluid(a)) xmax = std::max(xmax, ps.r[a].x());
         const double x = xmax + 0.5 * dx_;
         const double T = sim.time() * std::sqrt(2.0 * -sim.settings().gravity.y() / a_);
         series_.push_back({T, x / a_});
         if (T >= nextT_) {
             csv_->writeRow({T, x / a_, sim.time(), x});
-            while (nextT_ <= T)
-                nextT_ += 0.01;
+            while (nextT_ <= T) nextT_ += 0.01;
         }
     }
     void finish(const Simulation&, std::ostream& summary) override {
@@ -121,8 +118,7 @@ FrontComparison compareWithMartinMoyce(const std::vector<FrontSample>& series) {
     for (const FrontSample& e : martinMoyceTable()) {
         auto hi = std::lower_bound(series.begin(), series.end(), e.T,
                                    [](const FrontSample& s, double T) { return s.T < T; });
-        if (hi == series.begin() || hi == series.end())
-            continue;
+        if (hi == series.begin() || hi == series.end()) continue;
         const auto lo = hi - 1;
         const double w = (e.T - lo->T) / (hi->T - lo->T);
         const double Z = lo->Z + w * (hi->Z - lo->Z);

@@ -24,8 +24,7 @@ class PressureProfileProbe : public Probe {
         io::CsvWriter csv(path_, {"x", "y", "p", "p_exact", "error_over_rho0gH"});
         const double scale = rho0 * g * p_.depth;
         for (int a = 0; a < ps.size(); ++a) {
-            if (!ps.isFluid(a))
-                continue;
+            if (!ps.isFluid(a)) continue;
             const double exact = rho0 * g * (p_.depth - ps.r[a].y());
             csv.writeRow({ps.r[a].x(), ps.r[a].y(), ps.p[a], exact, (ps.p[a] - exact) / scale});
         }
@@ -80,8 +79,7 @@ HydrostaticError hydrostaticPressureError(const ParticleSet& ps, const Hydrostat
     const double scale = rho0 * g * p.depth;
     for (int a = 0; a < ps.size(); ++a) {
         const Vec& x = ps.r[a];
-        if (!ps.isFluid(a) || x.y() < margin || x.x() < margin || x.x() > p.length - margin)
-            continue;
+        if (!ps.isFluid(a) || x.y() < margin || x.x() < margin || x.x() > p.length - margin) continue;
         const double err = std::abs(ps.p[a] - rho0 * g * (p.depth - x.y())) / scale;
         e.maxError = std::max(e.maxError, err);
         sum2 += err * err;

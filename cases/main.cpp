@@ -12,8 +12,7 @@ namespace {
 
 std::vector<std::string> caseNames() {
     std::vector<std::string> names;
-    for (const auto& c : sph::cases::registeredCases())
-        names.push_back(c.name);
+    for (const auto& c : sph::cases::registeredCases()) names.push_back(c.name);
     return names;
 }
 

@@ -10,8 +10,7 @@ const std::vector<CaseInfo>& registeredCases() {
 
 const CaseInfo* findCase(const std::string& name) {
     for (const CaseInfo& c : registeredCases())
-        if (c.name == name)
-            return &c;
+        if (c.name == name) return &c;
     return nullptr;
 }
 

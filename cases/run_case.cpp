@@ -33,14 +33,12 @@ class Progress {
     void update(double t, long steps, double wall, bool force = false) {
         const double fraction = endTime_ > 0 ? std::min(1.0, t / endTime_) : 1.0;
         if (tty_) {
-            if (!force && wall - lastWall_ < 0.5)
-                return;
+            if (!force && wall - lastWall_ < 0.5) return;
         } else if (!force && fraction < nextFraction_) {
             return;
         }
         lastWall_ = wall;
-        while (nextFraction_ <= fraction)
-            nextFraction_ += 0.1;
+        while (nextFraction_ <= fraction) nextFraction_ += 0.1;
         const double rate = wall > 0 ? steps / wall : 0.0;
         const double eta = fraction > 0 ? wall * (1.0 - fraction) / fraction : 0.0;
         std::ostringstream line;
@@ -53,8 +51,7 @@ class Progress {
             out_ << line.str() << "\n" << std::flush;
     }
     void done() {
-        if (tty_)
-            out_ << "\n";
+        if (tty_) out_ << "\n";
     }
 
   private:
@@ -102,8 +99,7 @@ std::string effectiveConfig(const CaseSetup& setup) {
         << s.gravityRampTime << " s, boundary density floor rho0: " << (s.boundaryDensityFloor ? "on" : "off")
         << "\n";
     out << "# particles = " << setup.particles.size() << ", threads = " << omp_get_max_threads() << "\n";
-    for (const std::string& note : setup.notes)
-        out << "# " << note << "\n";
+    for (const std::string& note : setup.notes) out << "# " << note << "\n";
     return out.str();
 }
 
@@ -114,8 +110,7 @@ RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std
     io::CsvWriter diagnostics(outputDir / "diagnostics.csv",
                               {"time_s", "step", "dt_s", "kinetic_energy_J_per_m", "max_density_deviation",
                                "max_speed_m_per_s", "particles"});
-    for (auto& probe : setup.probes)
-        probe->open(outputDir);
+    for (auto& probe : setup.probes) probe->open(outputDir);
 
     Simulation sim(std::move(setup.particles), setup.settings, setup.motion);
     RunSummary summary;
@@ -143,13 +138,11 @@ RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std
         sim.step();
         if (!std::isfinite(sim.lastDt()) || !(sim.lastDt() > 0.0))
             checkStable(sim, computeDiagnostics(sim.particles(), setup.settings.eos.rho0));
-        for (auto& probe : setup.probes)
-            probe->sample(sim);
+        for (auto& probe : setup.probes) probe->sample(sim);
         const bool last = sim.time() >= setup.endTime - tolerance;
         if (sim.time() >= nextOutput - tolerance || last) {
             writeOutput();
-            while (nextOutput <= sim.time() + tolerance)
-                nextOutput += setup.outputInterval;
+            while (nextOutput <= sim.time() + tolerance) nextOutput += setup.outputInterval;
         }
         progress.update(sim.time(), sim.stepCount(), secondsSince(start), last);
     }
@@ -160,8 +153,7 @@ RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std
     summary.wallSeconds = secondsSince(start);
 
     std::ostringstream lines;
-    for (auto& probe : setup.probes)
-        probe->finish(sim, lines);
+    for (auto& probe : setup.probes) probe->finish(sim, lines);
     log << "summary: " << summary.particles << " particles, " << summary.steps << " steps, "
         << std::setprecision(4) << summary.wallSeconds << " s wall (" << summary.outputSeconds
         << " s output), " << std::setprecision(3)

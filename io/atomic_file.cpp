@@ -12,12 +12,10 @@ void writeFileAtomically(const std::filesystem::path& path, const std::string& c
     tmp += ".tmp";
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out)
-            throw std::runtime_error("cannot write " + tmp.string());
+        if (!out) throw std::runtime_error("cannot write " + tmp.string());
         out << content;
         out.flush();
-        if (!out)
-            throw std::runtime_error("write failed for " + tmp.string());
+        if (!out) throw std::runtime_error("write failed for " + tmp.string());
     }
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
@@ -35,8 +33,7 @@ void prepareOutputFolder(const std::filesystem::path& dir) {
     const std::filesystem::path probe = dir / ".sph_omp_write_test";
     {
         std::ofstream out(probe);
-        if (!out)
-            throw std::runtime_error("output folder '" + dir.string() + "' is not writable");
+        if (!out) throw std::runtime_error("output folder '" + dir.string() + "' is not writable");
     }
     std::filesystem::remove(probe, ec);
 }

@@ -25,8 +25,7 @@ void addPointArray(vtkUnstructuredGrid* grid, const char* name, int components, 
     array->SetNumberOfComponents(components);
     array->SetNumberOfTuples(n);
     auto* data = array->GetPointer(0);
-    for (vtkIdType a = 0; a < n; ++a)
-        get(a, data + a * components);
+    for (vtkIdType a = 0; a < n; ++a) get(a, data + a * components);
     grid->GetPointData()->AddArray(array);
 }
 
@@ -82,8 +81,8 @@ std::string fieldName(OutputField f) {
     return "?";
 }
 
-void writeVtu(const std::filesystem::path& path, const ParticleSet& ps,
-              const std::vector<OutputField>& fields) {
+void writeVtu(const std::filesystem::path& path, const ParticleSet& ps, const std::vector<OutputField>& fields,
+              const std::vector<ExtraField>& extras, double t) {
     const vtkIdType n = ps.size();
     vtkNew<vtkPoints> points;
     points->SetDataTypeToFloat();
@@ -98,18 +97,22 @@ void writeVtu(const std::filesystem::path& path, const ParticleSet& ps,
     vtkNew<vtkIdTypeArray> connectivity;
     offsets->SetNumberOfValues(n + 1);
     connectivity->SetNumberOfValues(n);
-    for (vtkIdType a = 0; a <= n; ++a)
-        offsets->SetValue(a, a);
-    for (vtkIdType a = 0; a < n; ++a)
-        connectivity->SetValue(a, a);
+    for (vtkIdType a = 0; a <= n; ++a) offsets->SetValue(a, a);
+    for (vtkIdType a = 0; a < n; ++a) connectivity->SetValue(a, a);
     vtkNew<vtkCellArray> cells;
     cells->SetData(offsets, connectivity);
 
     vtkNew<vtkUnstructuredGrid> grid;
     grid->SetPoints(points);
     grid->SetCells(VTK_VERTEX, cells);
-    for (OutputField f : fields)
-        addField(grid, ps, f);
+    for (OutputField f : fields) addField(grid, ps, f);
+    for (const ExtraField& e : extras) {
+        vtkNew<vtkFloatArray> array;
+        array->SetName(e.name.c_str());
+        array->SetNumberOfTuples(n);
+        e.fill(ps, t, array->GetPointer(0));
+        grid->GetPointData()->AddArray(array);
+    }
 
     std::filesystem::path tmp = path;
     tmp += ".tmp";
@@ -120,17 +123,16 @@ void writeVtu(const std::filesystem::path& path, const ParticleSet& ps,
     writer->EncodeAppendedDataOff();
     writer->SetCompressorTypeToNone();
     writer->SetHeaderTypeToUInt64();
-    if (writer->Write() != 1)
-        throw std::runtime_error("VTK could not write " + tmp.string());
+    if (writer->Write() != 1) throw std::runtime_error("VTK could not write " + tmp.string());
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
-    if (ec)
-        throw std::runtime_error("cannot rename " + tmp.string() + ": " + ec.message());
+    if (ec) throw std::runtime_error("cannot rename " + tmp.string() + ": " + ec.message());
 }
 
 FrameSeries::FrameSeries(const std::filesystem::path& outputDir, const std::string& name,
                          std::vector<OutputField> fields, std::vector<ExtraField> extras)
-    : dir_(outputDir), fields_(std::move(fields)), extras_(std::move(extras)), pvd_(outputDir / (name + ".pvd")) {
+    : dir_(outputDir), fields_(std::move(fields)), extras_(std::move(extras)),
+      pvd_(outputDir / (name + ".pvd")) {
     std::filesystem::create_directories(dir_ / "frames");
 }
 

@@ -28,8 +28,8 @@ std::string fieldName(OutputField f);
 // Writes frames/frame_NNNNN.vtu under the output folder and keeps <name>.pvd up to date.
 class FrameSeries {
   public:
-    FrameSeries(const std::filesystem::path& outputDir, const std::string& name, std::vector<OutputField> fields,
-                std::vector<ExtraField> extras = {});
+    FrameSeries(const std::filesystem::path& outputDir, const std::string& name,
+                std::vector<OutputField> fields, std::vector<ExtraField> extras = {});
     // Writes one frame of ps at simulated time t [s]; returns the frame's path.
     std::filesystem::path write(const ParticleSet& ps, double t);
     const std::filesystem::path& pvdPath() const { return pvd_.path(); }
@@ -44,7 +44,8 @@ class FrameSeries {
 };
 
 // Writes one VTU file (through a temporary and a rename) with the given fields at time t [s].
-void writeVtu(const std::filesystem::path& path, const ParticleSet& ps, const std::vector<OutputField>& fields,
-              const std::vector<ExtraField>& extras = {}, double t = 0.0);
+void writeVtu(const std::filesystem::path& path, const ParticleSet& ps,
+              const std::vector<OutputField>& fields, const std::vector<ExtraField>& extras = {},
+              double t = 0.0);
 
 } // namespace sph::io

@@ -9,8 +9,7 @@ std::vector<std::vector<int>> bruteForceNeighbors(const std::vector<Eigen::Vecto
     const double r2max = radius * radius;
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j)
-            if ((x[i] - x[j]).squaredNorm() < r2max)
-                result[i].push_back(j);
+            if ((x[i] - x[j]).squaredNorm() < r2max) result[i].push_back(j);
     return result;
 }
 

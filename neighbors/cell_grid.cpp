@@ -8,8 +8,7 @@
 namespace sph::neighbors {
 
 void CellGrid::build(const std::vector<Point>& x, double cellSize, const Box& box) {
-    if (!(cellSize > 0.0))
-        throw std::invalid_argument("cell size must be positive");
+    if (!(cellSize > 0.0)) throw std::invalid_argument("cell size must be positive");
     cellSize_ = cellSize;
     origin_ = box.lo;
     const Point extent = box.hi - box.lo;
@@ -34,15 +33,12 @@ void CellGrid::countPoints(const std::vector<Point>& x) {
     pointCell_.resize(n);
     cellStart_.assign(static_cast<size_t>(nx_) * ny_ + 1, 0);
 #pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i)
-        pointCell_[i] = cellIndex(x[i]);
-    for (int i = 0; i < n; ++i)
-        ++cellStart_[pointCell_[i] + 1];
+    for (int i = 0; i < n; ++i) pointCell_[i] = cellIndex(x[i]);
+    for (int i = 0; i < n; ++i) ++cellStart_[pointCell_[i] + 1];
 }
 
 void CellGrid::scanCounts() {
-    for (size_t c = 1; c < cellStart_.size(); ++c)
-        cellStart_[c] += cellStart_[c - 1];
+    for (size_t c = 1; c < cellStart_.size(); ++c) cellStart_[c] += cellStart_[c - 1];
 }
 
 void CellGrid::scatterPoints() {

@@ -45,8 +45,7 @@ class CellGrid {
         for (int row = y0; row <= y1; ++row) {
             const int begin = cellStart_[row * nx_ + x0];
             const int end = cellStart_[row * nx_ + x1 + 1];
-            if (begin < end)
-                f(begin, end);
+            if (begin < end) f(begin, end);
         }
     }
 

@@ -8,8 +8,7 @@ void applyBodyVelocity(const PrescribedMotion& motion, Real t, ParticleSet& ps) 
     const int n = ps.size();
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a)
-        if (ps.type[a] == ParticleType::Body)
-            ps.v[a] = u;
+        if (ps.type[a] == ParticleType::Body) ps.v[a] = u;
 }
 
 } // namespace sph

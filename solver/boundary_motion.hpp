@@ -16,10 +16,8 @@ struct PrescribedMotion {
 
 // A smooth start to a constant velocity U: U (1 - cos(pi t / tRamp)) / 2 for t < tRamp, then U.
 inline Vec rampedVelocity(const Vec& U, Real tRamp, Real t) {
-    if (tRamp <= 0.0 || t >= tRamp)
-        return U;
-    if (t <= 0.0)
-        return Vec::Zero();
+    if (tRamp <= 0.0 || t >= tRamp) return U;
+    if (t <= 0.0) return Vec::Zero();
     return 0.5 * (1.0 - std::cos(M_PI * t / tRamp)) * U;
 }
 

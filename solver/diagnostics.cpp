@@ -10,8 +10,7 @@ Diagnostics computeDiagnostics(const ParticleSet& ps, Real rho0) {
     Diagnostics d;
     d.particleCount = ps.size();
     for (int a = 0; a < ps.size(); ++a) {
-        if (!ps.isFluid(a))
-            continue;
+        if (!ps.isFluid(a)) continue;
         ++d.fluidCount;
         const Real v2 = ps.v[a].squaredNorm();
         d.kineticEnergy += 0.5 * ps.m[a] * v2;

@@ -19,8 +19,7 @@ class CubicSplineKernel {
 
     Real value(Real r) const {
         const Real q = r * invH_;
-        if (q < 1.0)
-            return alphaD_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+        if (q < 1.0) return alphaD_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
         if (q < 2.0) {
             const Real t = 2.0 - q;
             return alphaD_ * 0.25 * t * t * t;
@@ -31,8 +30,7 @@ class CubicSplineKernel {
     // dW/dr divided by r, so that grad_a W_ab = rij * gradFactor(r). Finite at r = 0.
     Real gradFactor(Real r) const {
         const Real q = r * invH_;
-        if (q < 1.0)
-            return alphaD_ * invH_ * invH_ * (-3.0 + 2.25 * q);
+        if (q < 1.0) return alphaD_ * invH_ * invH_ * (-3.0 + 2.25 * q);
         if (q < 2.0) {
             const Real t = 2.0 - q;
             return -alphaD_ * 0.75 * t * t * invH_ / r;

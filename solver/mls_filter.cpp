@@ -20,8 +20,7 @@ Real filteredDensity(const ParticleSet& ps, const neighbors::CellGrid& grid, con
             for (int b = begin; b < end; ++b) {
                 const Vec rab = ps.r[a] - ps.r[b];
                 const Real r2 = rab.squaredNorm();
-                if (r2 < support2)
-                    f(b, rab * invH, kernel.value(std::sqrt(r2)));
+                if (r2 < support2) f(b, rab * invH, kernel.value(std::sqrt(r2)));
             }
         });
     };

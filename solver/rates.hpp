@@ -28,8 +28,7 @@ RateAccumulator sumOverNeighbors(const RateInputs& in, const neighbors::CellGrid
         for (int b = begin; b < end; ++b) {
             const Vec rab = ra - ps.r[b];
             const Real r2 = rab.squaredNorm();
-            if (r2 >= support2)
-                continue;
+            if (r2 >= support2) continue;
             Real W, F;
             kernel.evaluate(std::sqrt(r2), W, F);
             const PairContext q{a, b, rab, va - ps.v[b], r2, W, F * rab, 2.0 / (ps.rho[a] + ps.rho[b])};

@@ -29,8 +29,7 @@ Simulation::Simulation(ParticleSet particles, const SolverSettings& settings,
 
 Vec Simulation::gravityAt(Real t) const {
     const Real T = settings_.gravityRampTime;
-    if (T <= 0.0 || t >= T)
-        return settings_.gravity;
+    if (T <= 0.0 || t >= T) return settings_.gravity;
     return 0.5 * (1.0 - std::cos(M_PI * std::max(t, 0.0) / T)) * settings_.gravity;
 }
 
@@ -45,16 +44,13 @@ void Simulation::ensureGrid() {
     const int n = ps_.size();
     Real maxMove2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : maxMove2)
-    for (int a = 0; a < n; ++a)
-        maxMove2 = std::max(maxMove2, (ps_.r[a] - rAtBuild_[a]).squaredNorm());
+    for (int a = 0; a < n; ++a) maxMove2 = std::max(maxMove2, (ps_.r[a] - rAtBuild_[a]).squaredNorm());
     // Two particles approaching each other each by maxMove must stay within one padded cell.
-    if (2.0 * std::sqrt(maxMove2) > skin_)
-        rebuildGrid(true);
+    if (2.0 * std::sqrt(maxMove2) > skin_) rebuildGrid(true);
 }
 
 void Simulation::updateDerived(Real t) {
-    if (motion_)
-        applyBodyVelocity(*motion_, t, ps_);
+    if (motion_) applyBodyVelocity(*motion_, t, ps_);
     applyEquationOfState(settings_.eos, ps_);
 }
 

@@ -13,11 +13,9 @@ Real computeTimeStep(const ParticleSet& ps, Real h, Real c0, Real cfl) {
     Real dtSound = h / c0;
 #pragma omp parallel for schedule(static) reduction(min : dtForce, dtSound)
     for (int a = 0; a < n; ++a) {
-        if (!ps.isFluid(a))
-            continue;
+        if (!ps.isFluid(a)) continue;
         const Real f = ps.dvdt[a].norm();
-        if (f > 0.0)
-            dtForce = std::min(dtForce, std::sqrt(h / f));
+        if (f > 0.0) dtForce = std::min(dtForce, std::sqrt(h / f));
         dtSound = std::min(dtSound, h / (ps.c[a] + ps.muMax[a]));
     }
     return cfl * std::min(dtForce, dtSound);

@@ -24,14 +24,12 @@ TEST(BoundaryMotion, BodyParticlesFollowTheIntegratedRamp) {
     SolverSettings s = freeSettings(dx);
     ParticleSet ps;
     for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j)
-            ps.add(Vec(i * dx, j * dx), Vec::Zero(), 1000.0, 0.1, ParticleType::Body);
+        for (int j = 0; j < 4; ++j) ps.add(Vec(i * dx, j * dx), Vec::Zero(), 1000.0, 0.1, ParticleType::Body);
     ps.add(Vec(0.5, 0.5), Vec::Zero(), 1000.0, 0.1, ParticleType::Wall);
     const Vec U(1.0, 0.5);
     const Real T = 0.01;
     Simulation sim(ps, s, PrescribedMotion{[&](Real t) { return rampedVelocity(U, T, t); }});
-    while (sim.time() < 0.006)
-        sim.step();
+    while (sim.time() < 0.006) sim.step();
     const Real t = sim.time();
     const Vec shift = 0.5 * U * (t - T / M_PI * std::sin(M_PI * t / T));
     const ParticleSet& out = sim.particles();

@@ -18,8 +18,7 @@ std::vector<std::vector<int>> gridNeighbors(const std::vector<Point>& x, double 
     grid.build(x, cellSize, box);
     const auto& perm = grid.permutation();
     std::vector<Point> sorted(x.size());
-    for (size_t k = 0; k < x.size(); ++k)
-        sorted[k] = x[perm[k]];
+    for (size_t k = 0; k < x.size(); ++k) sorted[k] = x[perm[k]];
     std::vector<std::vector<int>> result(x.size());
     for (size_t k = 0; k < x.size(); ++k)
         grid.forEachNeighborRange(grid.cellOf(static_cast<int>(k)), [&](int begin, int end) {
@@ -27,8 +26,7 @@ std::vector<std::vector<int>> gridNeighbors(const std::vector<Point>& x, double 
                 if ((sorted[k] - sorted[b]).squaredNorm() < radius * radius)
                     result[perm[k]].push_back(perm[b]);
         });
-    for (auto& list : result)
-        std::sort(list.begin(), list.end());
+    for (auto& list : result) std::sort(list.begin(), list.end());
     return result;
 }
 
@@ -42,8 +40,7 @@ TEST(CellGrid, RandomPointsMatchBruteForce) {
     std::mt19937 rng(42);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     std::vector<Point> x(800);
-    for (auto& p : x)
-        p = Point(u(rng), 0.5 * u(rng));
+    for (auto& p : x) p = Point(u(rng), 0.5 * u(rng));
     expectMatchesBruteForce(x, 0.05, {Point(0, 0), Point(1, 0.5)}, 0.05);
     expectMatchesBruteForce(x, 0.05, {Point(0, 0), Point(1, 0.5)}, 0.07); // padded cells
 }
@@ -51,8 +48,7 @@ TEST(CellGrid, RandomPointsMatchBruteForce) {
 TEST(CellGrid, PointsOnCellFacesMatchBruteForce) {
     std::vector<Point> x;
     for (int i = 0; i <= 10; ++i)
-        for (int j = 0; j <= 10; ++j)
-            x.emplace_back(0.1 * i, 0.1 * j); // exactly on the faces of 0.1 cells
+        for (int j = 0; j <= 10; ++j) x.emplace_back(0.1 * i, 0.1 * j); // exactly on the faces of 0.1 cells
     expectMatchesBruteForce(x, 0.1000001, {Point(0, 0), Point(1, 1)}, 0.1000001);
     expectMatchesBruteForce(x, 0.15, {Point(0, 0), Point(1, 1)}, 0.15);
 }
@@ -69,8 +65,7 @@ TEST(CellGrid, PermutationIsAStableCountingSortByCell) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     std::vector<Point> x(300);
-    for (auto& p : x)
-        p = Point(u(rng), u(rng));
+    for (auto& p : x) p = Point(u(rng), u(rng));
     CellGrid grid;
     grid.build(x, 0.1, {Point(0, 0), Point(1, 1)});
     std::vector<int> perm = grid.permutation();
@@ -81,7 +76,6 @@ TEST(CellGrid, PermutationIsAStableCountingSortByCell) {
         }
     }
     std::sort(perm.begin(), perm.end());
-    for (size_t k = 0; k < perm.size(); ++k)
-        EXPECT_EQ(perm[k], static_cast<int>(k));
+    for (size_t k = 0; k < perm.size(); ++k) EXPECT_EQ(perm[k], static_cast<int>(k));
     EXPECT_EQ(grid.cellStart(grid.numCellsX() * grid.numCellsY()), 300);
 }

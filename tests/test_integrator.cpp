@@ -25,8 +25,7 @@ std::pair<Real, Real> rampError(Real cfl, int steps) {
     ParticleSet ps;
     ps.add(Vec::Zero(), Vec::Zero(), 1000.0, 0.1, ParticleType::Fluid);
     Simulation sim(ps, s);
-    for (int k = 0; k < steps; ++k)
-        sim.step();
+    for (int k = 0; k < steps; ++k) sim.step();
     const Real t = sim.time();
     const Real T = s.gravityRampTime;
     const Real g = -9.81;

@@ -25,8 +25,7 @@ TEST(Output, FrameRoundTripsThroughVtkReader) {
     for (int i = 0; i < 10; ++i)
         ps.add(Vec(0.1 * i, 0.2), Vec(i, -i), 1000.0 + i, 1.0,
                i < 7 ? ParticleType::Fluid : ParticleType::Body);
-    for (int i = 0; i < 10; ++i)
-        ps.p[i] = 5.0 * i;
+    for (int i = 0; i < 10; ++i) ps.p[i] = 5.0 * i;
     io::FrameSeries series(dir, "test", io::defaultOutputFields());
     series.write(ps, 0.0);
     series.write(ps, 0.125);

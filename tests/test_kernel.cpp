@@ -13,8 +13,7 @@ TEST(Kernel, IntegratesToOneOverThePlane) {
     const Real d = h / 50.0; // quadrature spacing, midpoint rule on a fine lattice
     Real sum = 0.0;
     for (int i = -150; i < 150; ++i)
-        for (int j = -150; j < 150; ++j)
-            sum += W.value(Vec((i + 0.5) * d, (j + 0.5) * d).norm()) * d * d;
+        for (int j = -150; j < 150; ++j) sum += W.value(Vec((i + 0.5) * d, (j + 0.5) * d).norm()) * d * d;
     EXPECT_NEAR(sum, 1.0, 1e-4);
 }
 

@@ -12,8 +12,7 @@ TEST(MlsFilter, ReproducesALinearDensityFieldExactly) {
     const Real dx = 0.01;
     ParticleSet ps = lattice(16, dx, 1000.0, 0.25, 11);
     auto linear = [](const Vec& x) { return 1000.0 * (1.0 + 0.5 * x.x() - 0.8 * x.y()); };
-    for (int a = 0; a < ps.size(); ++a)
-        ps.rho[a] = linear(ps.r[a]);
+    for (int a = 0; a < ps.size(); ++a) ps.rho[a] = linear(ps.r[a]);
     Simulation sim(ps, freeSettings(dx));
     ParticleSet& p = sim.particles();
     filterDensityMls(p, sim.grid(), sim.kernel());
@@ -36,8 +35,7 @@ TEST(MlsFilter, ShepardFallbackKeepsAnIsolatedParticle) {
 TEST(MlsFilter, SmoothsANoisyDensity) {
     const Real dx = 0.01;
     ParticleSet ps = lattice(16, dx, 1000.0);
-    for (int a = 0; a < ps.size(); ++a)
-        ps.rho[a] = 1000.0 + ((a % 2) ? 5.0 : -5.0);
+    for (int a = 0; a < ps.size(); ++a) ps.rho[a] = 1000.0 + ((a % 2) ? 5.0 : -5.0);
     Simulation sim(ps, freeSettings(dx));
     filterDensityMls(sim.particles(), sim.grid(), sim.kernel());
     const ParticleSet& p = sim.particles();

@@ -18,8 +18,7 @@ TEST(ParticleSet, ReorderPreservesIdFieldPairs) {
         ps.rhoStart[i] = 10.0 * i;
     }
     std::vector<int> perm(50);
-    for (int i = 0; i < 50; ++i)
-        perm[i] = i;
+    for (int i = 0; i < 50; ++i) perm[i] = i;
     std::shuffle(perm.begin(), perm.end(), std::mt19937(3));
     ps.reorder(perm, true);
     for (int k = 0; k < 50; ++k) {

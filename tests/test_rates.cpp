@@ -16,10 +16,8 @@ namespace {
 Real dWdr(Real r, Real h) {
     const Real q = r / h;
     const Real aD = 10.0 / (7.0 * M_PI * h * h);
-    if (q < 1.0)
-        return aD * (-3.0 * q + 2.25 * q * q) / h;
-    if (q < 2.0)
-        return -aD * 0.75 * (2.0 - q) * (2.0 - q) / h;
+    if (q < 1.0) return aD * (-3.0 * q + 2.25 * q * q) / h;
+    if (q < 2.0) return -aD * 0.75 * (2.0 - q) * (2.0 - q) / h;
     return 0.0;
 }
 
@@ -36,8 +34,7 @@ TEST(Rates, FiveParticleSetMatchesHandComputation) {
                         Vec(0, -dx)};
     const Vec vel[5] = {Vec(0.1, 0.0), Vec(-0.2, 0.05), Vec(0.3, 0.1), Vec(0.0, -0.4), Vec(0.05, 0.2)};
     const Real rho[5] = {1000.0, 1002.0, 998.0, 1005.0, 1001.0};
-    for (int k = 0; k < 5; ++k)
-        ps.add(pos[k], vel[k], rho[k], 0.1 * (k + 1), ParticleType::Fluid);
+    for (int k = 0; k < 5; ++k) ps.add(pos[k], vel[k], rho[k], 0.1 * (k + 1), ParticleType::Fluid);
     Simulation sim(ps, s);
     sim.evaluateRates(0.0);
     const ParticleSet& out = sim.particles();
@@ -77,8 +74,7 @@ TEST(Rates, LatticeAtRestHasZeroRatesInTheInterior) {
         3.0 * (out.p[0] / (1003.0 * 1003.0)) * 1000.0 * dx * dx / std::pow(dx, 3); // ~ 2 m P/rho^2 |grad W|
     int interior = 0;
     for (int a = 0; a < out.size(); ++a) {
-        if (out.r[a].cwiseAbs().maxCoeff() > 4.0 * dx)
-            continue; // full support inside the lattice
+        if (out.r[a].cwiseAbs().maxCoeff() > 4.0 * dx) continue; // full support inside the lattice
         ++interior;
         EXPECT_EQ(out.drhodt[a], 0.0);
         EXPECT_LT(out.dvdt[a].norm(), 1e-10 * scale);
@@ -114,14 +110,12 @@ TEST(Rates, XsphLeavesUniformFlowUnchanged) {
     const Real dx = 0.01;
     ParticleSet ps = lattice(10, dx, 1000.0, 0.3);
     const Vec U(1.5, -0.7);
-    for (auto& v : ps.v)
-        v = U;
+    for (auto& v : ps.v) v = U;
     SolverSettings s = freeSettings(dx);
     s.eps = 0.5;
     Simulation sim(ps, s);
     sim.evaluateRates(0.0);
-    for (int a = 0; a < sim.particles().size(); ++a)
-        EXPECT_EQ(sim.particles().drdt[a], U);
+    for (int a = 0; a < sim.particles().size(); ++a) EXPECT_EQ(sim.particles().drdt[a], U);
 }
 
 TEST(Rates, XsphMovesAParticleTowardsItsNeighboursVelocity) {

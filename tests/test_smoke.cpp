@@ -70,7 +70,6 @@ TEST_P(CaseSmoke, RunsAFewStepsAndWritesAReadableSeries) {
 
 INSTANTIATE_TEST_SUITE_P(AllCases, CaseSmoke, ::testing::ValuesIn([] {
                              std::vector<std::string> names;
-                             for (const auto& c : cases::registeredCases())
-                                 names.push_back(c.name);
+                             for (const auto& c : cases::registeredCases()) names.push_back(c.name);
                              return names;
                          }()));

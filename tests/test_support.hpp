@@ -33,8 +33,7 @@ inline ParticleSet lattice(int n, Real dx, Real rho, Real jitter = 0.0, unsigned
 // Index of the particle with the given id.
 inline int indexOfId(const ParticleSet& ps, int id) {
     for (int a = 0; a < ps.size(); ++a)
-        if (ps.id[a] == id)
-            return a;
+        if (ps.id[a] == id) return a;
     return -1;
 }
 

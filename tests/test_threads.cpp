@@ -18,8 +18,7 @@ ParticleSet runDamBreak(int threads, int steps) {
     o.filterInterval = 5; // the MLS filter runs too
     cases::CaseSetup setup = cases::findCase("dam_break")->make(o);
     Simulation sim(std::move(setup.particles), setup.settings, setup.motion);
-    for (int k = 0; k < steps; ++k)
-        sim.step();
+    for (int k = 0; k < steps; ++k) sim.step();
     return sim.particles();
 }
 
@@ -36,7 +35,6 @@ TEST(Threads, OneAndTwoThreadsGiveBitwiseIdenticalParticles) {
     EXPECT_EQ(std::memcmp(one.rho.data(), two.rho.data(), one.rho.size() * sizeof(Real)), 0);
     // The run did something: the column has started to collapse.
     Real maxSpeed = 0.0;
-    for (const Vec& v : one.v)
-        maxSpeed = std::max(maxSpeed, v.norm());
+    for (const Vec& v : one.v) maxSpeed = std::max(maxSpeed, v.norm());
     EXPECT_GT(maxSpeed, 0.01);
 }

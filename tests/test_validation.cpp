@@ -28,8 +28,7 @@ std::vector<std::vector<double>> readCsv(const fs::path& path) {
         std::vector<double> row;
         std::stringstream ss(line);
         std::string cell;
-        while (std::getline(ss, cell, ','))
-            row.push_back(std::stod(cell));
+        while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
         rows.push_back(row);
     }
     return rows;
@@ -56,16 +55,14 @@ TEST(Validation, HydrostaticTankSettlesToHydrostaticPressure) {
     int n = 0;
     const double margin = 2.0 * 1.3 * p.depth / p.resolution;
     for (const auto& row : profile) {
-        if (row[1] < margin || row[0] < margin || row[0] > p.length - margin)
-            continue;
+        if (row[1] < margin || row[0] < margin || row[0] > p.length - margin) continue;
         maxError = std::max(maxError, std::abs(row[4]));
         sum2 += row[4] * row[4];
         ++n;
     }
     const auto diag = readCsv(dir / "diagnostics.csv");
     double peakEnergy = 0.0;
-    for (const auto& row : diag)
-        peakEnergy = std::max(peakEnergy, row[3]);
+    for (const auto& row : diag) peakEnergy = std::max(peakEnergy, row[3]);
     const double finalEnergy = diag.back()[3];
     const double finalSpeed = diag.back()[5] / std::sqrt(9.81 * p.depth);
     std::cout << "hydrostatic: " << n << " interior particles, max |p - p_exact| / (rho0 g H) = " << maxError
@@ -84,8 +81,7 @@ TEST(Validation, HydrostaticTankSettlesToHydrostaticPressure) {
 TEST(Validation, DamBreakFrontAgainstMartinMoyce) {
     const fs::path dir = runDefault("dam_break");
     std::vector<cases::FrontSample> series;
-    for (const auto& row : readCsv(dir / "front.csv"))
-        series.push_back({row[0], row[1]});
+    for (const auto& row : readCsv(dir / "front.csv")) series.push_back({row[0], row[1]});
     const cases::FrontComparison c = cases::compareWithMartinMoyce(series);
     std::cout << "dam break: " << c.points << " table points, RMS(Z_sph - Z_exp) = " << c.rmsError
               << ", RMS relative = " << c.rmsRelativeError << ", dZ/dT = " << c.frontSpeed << " (experiment "
