@@ -18,6 +18,14 @@ double checked(const std::optional<double>& v, const char* option, double lo, do
 
 } // namespace
 
+void checkCaseOptions(const CaseInfo& info, const RunOverrides& o) {
+    if (o.froude && !info.takesFroude)
+        throw std::invalid_argument("--froude applies to the case 'transom', not to '" + info.name + "'");
+    if (o.draft && !info.takesDraft) throw std::invalid_argument("case '" + info.name + "' takes no --draft");
+    if (o.paperResolution && !info.hasPaperResolution)
+        throw std::invalid_argument("case '" + info.name + "' has no paper resolution");
+}
+
 double resolvedResolution(const RunOverrides& o, double defaultResolution) {
     if (!o.resolution) return defaultResolution;
     if (!std::isfinite(*o.resolution) || *o.resolution < 2.0 || *o.resolution > 5000.0)

@@ -32,6 +32,9 @@ struct RunOverrides {
     std::optional<double> eps;            // [-]
     std::optional<int> filterInterval;    // [steps]
     std::optional<ViscosityModel> viscosity;
+    bool paperResolution = false;          // --resolution paper (cases that have one)
+    std::optional<double> froude;          // transom: Fn_T [-]
+    std::optional<double> draft;           // transom: T [m]
 };
 
 // Something a case records while it runs (front position, wave cuts, ...), in CSV in the output folder.
@@ -65,7 +68,13 @@ struct CaseInfo {
     std::string description;
     std::string resolutionMeaning; // what --resolution counts, e.g. "particles across the column width a"
     std::function<CaseSetup(const RunOverrides&)> make;
+    bool takesFroude = false;         // accepts --froude
+    bool takesDraft = false;          // accepts --draft
+    bool hasPaperResolution = false;  // accepts --resolution paper
 };
+
+// Throws std::invalid_argument if the overrides use an option the case does not take.
+void checkCaseOptions(const CaseInfo& info, const RunOverrides& o);
 
 // Applies the overrides common to every case (alpha, c0, CFL, eps, filter, times) to a setup whose
 // resolution-dependent parts the case has already built; checks ranges and throws

@@ -39,9 +39,12 @@ int main(int argc, char** argv) {
     app.add_option("--case", caseName, "Case to run")->check(CLI::IsMember(caseNames()));
     app.add_flag("--list-cases", listCases, "List the cases with a one-line description and exit");
     app.add_option("--output", output, "Output folder (default: ./<case>)");
-    app.add_option(
-        "--resolution", o.resolution,
-        "Particles across the case's reference length (see the case list) [-]; default: the case's");
+    std::string resolution;
+    app.add_option("--resolution", resolution,
+                   "Particles across the case's reference length (see the case list) [-], or 'paper' for the "
+                   "transom; default: the case's");
+    app.add_option("--froude", o.froude, "Transom: draft Froude number Fn_T = U / sqrt(g T) [-]; default 2.5");
+    app.add_option("--draft", o.draft, "Transom: draft T [m]; default 1");
     app.add_option("--end-time", o.endTime, "Simulated time to run [s]; default: the case's");
     app.add_option("--output-interval", o.outputInterval,
                    "Simulated time between frames [s]; default: the case's");
@@ -77,7 +80,21 @@ int main(int argc, char** argv) {
         return 2;
     }
     try {
-        sph::cases::CaseSetup setup = sph::cases::findCase(caseName)->make(o);
+        if (resolution == "paper") {
+            o.paperResolution = true;
+        } else if (!resolution.empty()) {
+            size_t used = 0;
+            try {
+                o.resolution = std::stod(resolution, &used);
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (used != resolution.size())
+                throw std::invalid_argument("--resolution must be a number or 'paper', got '" + resolution + "'");
+        }
+        const sph::cases::CaseInfo& info = *sph::cases::findCase(caseName);
+        sph::cases::checkCaseOptions(info, o);
+        sph::cases::CaseSetup setup = info.make(o);
         const std::string dir = output.empty() ? caseName : output;
         sph::cases::runCase(setup, dir, std::cout);
     } catch (const std::invalid_argument& e) {

@@ -13,5 +13,8 @@ const CaseInfo* findCase(const std::string& name);
 
 CaseInfo hydrostaticTankCase();
 CaseInfo damBreakCase();
+CaseInfo transomCase();
+CaseInfo transomFn2Case();
+CaseInfo transomFn25Case();
 
 } // namespace sph::cases

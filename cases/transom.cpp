@@ -1,0 +1,156 @@
+// The transom stern cases: geometry, towing ramp, output fields and presets.
+#include "cases/transom.hpp"
+
+#include "cases/geometry.hpp"
+#include "cases/registry.hpp"
+#include "cases/transom_probe.hpp"
+#include "cases/wake_metrics.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace sph::cases {
+namespace {
+
+constexpr double kPaperParticles = 480000.0;  // the paper's particle count (its section 6)
+
+double rampDistance(double U, double tRamp, double t) {
+    if (t >= tRamp) return U * (t - 0.5 * tRamp);
+    return 0.5 * U * (t - tRamp / M_PI * std::sin(M_PI * t / tRamp));
+}
+
+}  // namespace
+
+double TransomLayout::transomX(double t) const { return transomStart + rampDistance(U, rampTime, std::max(t, 0.0)); }
+
+TransomLayout transomLayout(const TransomParams& p) {
+    TransomLayout L;
+    L.T = p.draft;
+    L.U = p.froude * std::sqrt(L.g * L.T);
+    L.dx = L.T / p.resolution;
+    L.lambda0 = 2.0 * M_PI * L.U * L.U / L.g;
+    L.depth = snapToLattice(p.depthOverLambda0 * L.lambda0, L.dx);
+    L.lambdaDepth = finiteDepthWavelength(L.lambda0, L.depth);
+    L.transomStart = snapToLattice(p.startGap * L.lambda0, L.dx);
+    L.rampTime = p.rampTime * L.T / L.U;
+    L.windowStart = L.rampTime + p.developLengths * L.lambda0 / L.U;
+    L.endTime = L.windowStart + p.windowLengths * L.lambda0 / L.U;
+    const double bowAtEnd = L.transomX(L.endTime) + p.bodyLength * L.T;
+    L.tankLength = snapToLattice(bowAtEnd + p.aheadGap * L.lambda0, L.dx);
+    return L;
+}
+
+bool insideTransomBody(const TransomParams& p, double T, double xRel, double y, double inset) {
+    const double length = p.bodyLength * T;
+    if (xRel < inset || xRel > length - inset || y > p.freeboard * T - inset) return false;
+    const double bowStart = length - p.bowLength * T;
+    const double bottom = xRel <= bowStart ? -T : -T * (length - xRel) / (p.bowLength * T);
+    // Inset measured vertically on the sloped part: close enough for a slope of 1:3.
+    return y > bottom + inset;
+}
+
+double transomFluidArea(const TransomParams& p) {
+    TransomParams unit = p;
+    unit.draft = 1.0;
+    unit.resolution = 1e6;  // no snapping
+    const TransomLayout L = transomLayout(unit);
+    const double submerged = (p.bodyLength - p.bowLength) + 0.5 * p.bowLength;
+    return L.tankLength * L.depth - submerged;
+}
+
+namespace {
+
+CaseSetup makeTransom(const RunOverrides& o, const std::string& name, double froude) {
+    TransomParams p;
+    p.froude = froude;
+    if (o.froude) {
+        if (!std::isfinite(*o.froude) || *o.froude < 0.5 || *o.froude > 6.0)
+            throw std::invalid_argument("--froude must be in [0.5, 6], got " + std::to_string(*o.froude));
+        p.froude = *o.froude;
+    }
+    if (o.draft) {
+        if (!std::isfinite(*o.draft) || *o.draft <= 0.0 || *o.draft > 100.0)
+            throw std::invalid_argument("--draft must be in (0, 100] m, got " + std::to_string(*o.draft));
+        p.draft = *o.draft;
+    }
+    p.resolution = o.paperResolution ? std::sqrt(kPaperParticles / transomFluidArea(p))
+                                     : resolvedResolution(o, p.resolution);
+    const TransomLayout L = transomLayout(p);
+
+    CaseSetup setup;
+    setup.name = name;
+    setup.resolution = p.resolution;
+    SolverSettings& s = setup.settings;
+    s.dx = L.dx;
+    setup.referenceSpeed = L.U;
+    s.eos.c0 = p.c0Factor * L.U;
+    s.alpha = p.alpha;
+    const double wallTop = (p.freeboard + 1.0) * L.T;
+    const double margin = (kWallLayers + 2) * L.dx;
+    s.domain = {Vec(-margin, -L.depth - margin), Vec(L.tankLength + margin, wallTop + 3.0 * L.T)};
+    setup.endTime = L.endTime;
+    setup.outputInterval = p.outputInterval * L.T / L.U;
+    applyCommonOverrides(o, setup);
+
+    const TaitEos eos = s.eos;
+    const double g = L.g;
+    auto rhoAt = [&](Real y) { return hydrostaticDensity(eos, g, 0.0, y); };
+    ParticleSet fluid;
+    addFluidBlock(fluid, Vec(0, -L.depth), Vec(L.tankLength, 0), L.dx, rhoAt);
+    for (int a = 0; a < fluid.size(); ++a)
+        if (!insideTransomBody(p, L.T, fluid.r[a].x() - L.transomStart, fluid.r[a].y(), -0.25 * L.dx))
+            setup.particles.add(fluid.r[a], Vec::Zero(), fluid.rho[a], fluid.m[a], ParticleType::Fluid);
+    ParticleSet body;
+    addBoundaryBlock(body, Vec(L.transomStart, -L.T), Vec(L.transomStart + p.bodyLength * L.T, p.freeboard * L.T),
+                     L.dx, ParticleType::Body, rhoAt);
+    for (int a = 0; a < body.size(); ++a)
+        if (insideTransomBody(p, L.T, body.r[a].x() - L.transomStart, body.r[a].y(), 0.0))
+            setup.particles.add(body.r[a], Vec::Zero(), body.rho[a], body.m[a], ParticleType::Body);
+    addTankWalls(setup.particles, Vec(0, -L.depth), Vec(L.tankLength, wallTop), L.dx, rhoAt);
+
+    const Vec U(L.U, 0.0);
+    const double tRamp = L.rampTime;
+    setup.motion = PrescribedMotion{[U, tRamp](Real t) { return rampedVelocity(U, tRamp, t); }};
+    setup.outputFields = {io::OutputField::Velocity, io::OutputField::Pressure, io::OutputField::Type};
+    setup.extraFields.push_back({"Xi", [L](const ParticleSet& ps, double t, float* out) {
+                                     const double xt = L.transomX(t);
+                                     for (int a = 0; a < ps.size(); ++a) out[a] = static_cast<float>(xt - ps.r[a].x());
+                                 }});
+    setup.probes.push_back(std::make_unique<TransomProbe>(p, L, s.h()));
+
+    std::ostringstream note;
+    note << std::setprecision(4) << "Fn_T = " << p.froude << ", T = " << L.T << " m, U = " << L.U
+         << " m/s, lambda0 = " << L.lambda0 / L.T << " T, finite-depth lambda = " << L.lambdaDepth / L.lambda0
+         << " lambda0; body " << p.bodyLength << " T long (sloped bow " << p.bowLength << " T), freeboard "
+         << p.freeboard << " T; tank " << L.tankLength / L.T << " T x depth " << L.depth / L.T
+         << " T; ramp " << p.rampTime << " T/U; window " << L.windowStart << "-" << L.endTime
+         << " s; effective Reynolds number 0.8 (T/h)/alpha = " << 0.8 * (L.T / s.h()) / s.alpha;
+    setup.notes.push_back(note.str());
+    return setup;
+}
+
+CaseInfo transomInfo(const std::string& name, const std::string& description, double froude) {
+    CaseInfo info{name, description, "particles across the draft T, or 'paper' (about 480,000 particles)",
+                  [name, froude](const RunOverrides& o) { return makeTransom(o, name, froude); }};
+    info.takesFroude = name == "transom";
+    info.takesDraft = true;
+    info.hasPaperResolution = true;
+    return info;
+}
+
+}  // namespace
+
+CaseInfo transomCase() {
+    return transomInfo("transom", "rectangular body of draft T towed at Fn_T = U/sqrt(gT) (--froude, default 2.5)",
+                       2.5);
+}
+CaseInfo transomFn2Case() {
+    return transomInfo("transom_fn2", "transom stern at Fn_T = 2: large fluctuations, partly ventilated", 2.0);
+}
+CaseInfo transomFn25Case() {
+    return transomInfo("transom_fn2.5", "transom stern at Fn_T = 2.5: ventilated, breaking first crest", 2.5);
+}
+
+}  // namespace sph::cases

@@ -1,0 +1,143 @@
+// Sampling the free surface behind the transom and the statistics over the steady window.
+#include "cases/transom_probe.hpp"
+
+#include "cases/free_surface.hpp"
+#include "solver/simulation.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace sph::cases {
+
+TransomProbe::TransomProbe(const TransomParams& p, const TransomLayout& layout, double h)
+    : p_(p), layout_(layout), h_(h) {
+    const double spacing = p.stationSpacing * layout.T;
+    const int n = static_cast<int>(std::floor(p.wakeLengths * layout.lambda0 / spacing + 1e-9)) + 1;
+    for (int k = 0; k < n; ++k) xi_.push_back(k * spacing);
+}
+
+void TransomProbe::open(const std::filesystem::path& dir) {
+    dir_ = dir;
+    std::vector<std::string> columns{"t_s", "transom_x_m", "wetted_height_m", "fluid_in_body"};
+    for (double xi : xi_) {
+        std::ostringstream name;
+        name << "eta_xi" << xi / layout_.T << "T";
+        columns.push_back(name.str());
+    }
+    csv_ = std::make_unique<io::CsvWriter>(dir / "eta.csv", columns);
+    matrix_.open(dir / "eta_xt.dat");
+    matrix_ << xi_.size();
+    for (double xi : xi_) matrix_ << ' ' << xi / layout_.lambda0;
+    matrix_ << '\n';
+}
+
+double TransomProbe::wettedHeight(const std::vector<Vec>& fluid, double xt) const {
+    SurfaceRule rule;
+    rule.halfWidth = 1.5 * layout_.dx;
+    rule.radius = 2.0 * h_;
+    rule.dx = layout_.dx;
+    rule.yMin = -layout_.T;
+    const double top = surfaceElevation(fluid, {xt - rule.halfWidth}, rule)[0];
+    return std::isnan(top) ? 0.0 : std::max(0.0, top + layout_.T);
+}
+
+void TransomProbe::sample(const Simulation& sim) {
+    const double t = sim.time();
+    if (t < nextSample_) return;
+    while (nextSample_ <= t) nextSample_ += p_.sampleInterval * layout_.T / layout_.U;
+    const ParticleSet& ps = sim.particles();
+    const double xt = layout_.transomX(t);
+    std::vector<Vec> fluid;
+    fluid.reserve(ps.size());
+    int inBody = 0;
+    for (int a = 0; a < ps.size(); ++a) {
+        if (!ps.isFluid(a)) continue;
+        fluid.push_back(ps.r[a]);
+        if (insideTransomBody(p_, layout_.T, ps.r[a].x() - xt, ps.r[a].y(), 0.5 * layout_.dx)) ++inBody;
+    }
+    results_.maxFluidInBody = std::max(results_.maxFluidInBody, inBody);
+    SurfaceRule rule;
+    rule.halfWidth = 0.5 * p_.stationSpacing * layout_.T;
+    rule.radius = 2.0 * h_;
+    rule.dx = layout_.dx;
+    rule.yMin = -3.0 * layout_.T;
+    std::vector<double> xs(xi_.size());
+    for (size_t k = 0; k < xi_.size(); ++k) xs[k] = xt - xi_[k];
+    const std::vector<double> eta = surfaceElevation(fluid, xs, rule);
+    const double wetted = wettedHeight(fluid, xt);
+
+    std::vector<double> row{t, xt, wetted, static_cast<double>(inBody)};
+    row.insert(row.end(), eta.begin(), eta.end());
+    csv_->writeRow(row);
+    matrix_ << t * layout_.U / layout_.T;
+    for (double e : eta) matrix_ << ' ' << (std::isnan(e) ? std::string("NaN") : std::to_string(e / layout_.T));
+    matrix_ << '\n' << std::flush;
+    if (t >= layout_.windowStart) {
+        window_.push_back(eta);
+        windowWetted_.push_back(wetted);
+    }
+}
+
+void TransomProbe::finish(const Simulation&, std::ostream& summary) {
+    const double T = layout_.T;
+    TransomResults& r = results_;
+    r.windowSamples = static_cast<int>(window_.size());
+    r.profile = timeStatistics(xi_, window_);
+    r.crests = analyseCrests(r.profile, layout_.lambda0);
+    int dry = 0;
+    double wettedSum = 0.0;
+    for (double w : windowWetted_) {
+        dry += w < kDryHeight * T;
+        wettedSum += w;
+    }
+    r.dryFraction = window_.empty() ? 0.0 : static_cast<double>(dry) / window_.size();
+    r.meanWettedHeight = window_.empty() ? 0.0 : wettedSum / window_.size();
+    r.lambdaOverLambda0 = r.crests.lambda / layout_.lambda0;
+
+    io::CsvWriter profile(dir_ / "profile.csv", {"xi_m", "xi_over_T", "xi_over_lambda0", "mean_eta_over_T",
+                                                 "rms_eta_over_T"});
+    for (size_t k = 0; k < xi_.size(); ++k)
+        profile.writeRow({xi_[k], xi_[k] / T, xi_[k] / layout_.lambda0, r.profile.mean[k] / T, r.profile.rms[k] / T});
+    const CrestMetrics& c = r.crests;
+    const std::vector<std::pair<std::string, double>> metrics{
+        {"froude", p_.froude},
+        {"resolution_T_over_dx", p_.resolution},
+        {"window_samples", r.windowSamples},
+        {"crests_found", c.found ? 1.0 : 0.0},
+        {"a1_over_T", c.a1 / T},
+        {"xi1_over_lambda0", c.xi1 / layout_.lambda0},
+        {"trough_over_T", c.trough / T},
+        {"a2_over_T", c.a2 / T},
+        {"xi2_over_lambda0", c.xi2 / layout_.lambda0},
+        {"slope1", c.slope1},
+        {"slope2", c.slope2},
+        {"lambda_over_lambda0", r.lambdaOverLambda0},
+        {"lambda_depth_over_lambda0", layout_.lambdaDepth / layout_.lambda0},
+        {"steepness", c.steepness},
+        {"max_rms_over_T", c.maxRms / T},
+        {"xi_max_rms_over_T", c.xiMaxRms / T},
+        {"dry_fraction", r.dryFraction},
+        {"mean_wetted_height_over_T", r.meanWettedHeight / T},
+        {"max_fluid_in_body", r.maxFluidInBody}};
+    std::ostringstream csv;
+    csv << "metric,value\n" << std::setprecision(8);
+    for (const auto& [name, value] : metrics) csv << name << ',' << value << '\n';
+    std::ofstream(dir_ / "metrics.csv") << csv.str();
+
+    summary << std::setprecision(3) << "transom Fn_T = " << p_.froude << ", T/dx = " << p_.resolution
+            << ", window " << layout_.windowStart << "-" << layout_.endTime << " s (" << r.windowSamples
+            << " samples):\n"
+            << "  first crest a1/T = " << c.a1 / T << " at xi = " << c.xi1 / layout_.lambda0
+            << " lambda0, second a2/T = " << c.a2 / T << " at " << c.xi2 / layout_.lambda0
+            << " lambda0, trough " << c.trough / T << " T, slopes " << c.slope1 << ", " << c.slope2 << "\n"
+            << "  lambda/lambda0 = " << r.lambdaOverLambda0 << " (linear finite-depth "
+            << layout_.lambdaDepth / layout_.lambda0 << "), steepness " << c.steepness
+            << ", max RMS(eta)/T = " << c.maxRms / T << " at xi = " << c.xiMaxRms / T << " T\n"
+            << "  transom dry " << 100.0 * r.dryFraction << "% of the window, mean wetted height "
+            << r.meanWettedHeight / T << " T; most fluid particles inside the body at a sample: " << r.maxFluidInBody
+            << "\n";
+    if (!c.found) summary << "  WARNING: crests not found in the mean profile (window too short or wake undeveloped)\n";
+}
+
+}  // namespace sph::cases

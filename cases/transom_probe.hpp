@@ -1,0 +1,56 @@
+// The transom probe: eta(xi, t) in the body frame, transom wetting, and the wake statistics.
+#pragma once
+
+#include "cases/case.hpp"
+#include "cases/transom.hpp"
+#include "cases/wake_metrics.hpp"
+#include "io/csv_writer.hpp"
+
+#include <fstream>
+#include <memory>
+
+namespace sph::cases {
+
+struct TransomResults {
+    CrestMetrics crests;
+    WakeProfile profile;
+    double dryFraction = 0.0;       // fraction of window samples with a dry transom face [-]
+    double meanWettedHeight = 0.0;  // time mean over the window of the wetted face height [m]
+    int windowSamples = 0;
+    int maxFluidInBody = 0;         // most fluid particles found inside the body at one sample
+    double lambdaOverLambda0 = 0.0;
+};
+
+// Every sampleInterval: eta at stations xi = 0, spacing, ... behind the transom (free-surface rule of
+// free_surface.hpp, bins one station wide, at least 4 fluid neighbours below within 2h), and the wetted
+// height of the transom face: the top of the highest such particle above the transom's bottom edge in
+// a strip 3 dx wide behind the face, minus that edge (-T); the face counts as dry when it is below
+// kDryHeight T. Writes eta.csv, eta_xt.dat (gnuplot nonuniform matrix), and at the end profile.csv
+// and metrics.csv.
+class TransomProbe : public Probe {
+  public:
+    static constexpr double kDryHeight = 0.25;  // dry transom: wetted height below this / T
+
+    TransomProbe(const TransomParams& p, const TransomLayout& layout, double h);
+    void open(const std::filesystem::path& dir) override;
+    void sample(const Simulation& sim) override;
+    void finish(const Simulation& sim, std::ostream& summary) override;
+    const TransomResults& results() const { return results_; }
+
+  private:
+    double wettedHeight(const std::vector<Vec>& fluid, double xt) const;
+
+    TransomParams p_;
+    TransomLayout layout_;
+    double h_;
+    std::vector<double> xi_;
+    std::filesystem::path dir_;
+    std::unique_ptr<io::CsvWriter> csv_;
+    std::ofstream matrix_;
+    double nextSample_ = 0.0;
+    std::vector<std::vector<double>> window_;
+    std::vector<double> windowWetted_;
+    TransomResults results_;
+};
+
+}  // namespace sph::cases
