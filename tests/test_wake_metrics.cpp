@@ -1,0 +1,96 @@
+// Unit tests of the transom measurements: the free-surface rule and the crest analysis.
+#include "cases/free_surface.hpp"
+#include "cases/transom.hpp"
+#include "cases/wake_metrics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sph;
+using namespace sph::cases;
+
+TEST(FreeSurface, FindsTheTopOfAColumnAndSkipsSpray) {
+    const double dx = 0.1;
+    std::vector<Vec> fluid;
+    // Water from y = -1 to a surface at y = 0.5 x (for x in [0, 2)), on the dx lattice.
+    for (int i = 0; i < 20; ++i)
+        for (int j = 0; j < 40; ++j) {
+            const Vec p((i + 0.5) * dx, -1.0 + (j + 0.5) * dx);
+            if (p.y() < 0.5 * p.x()) fluid.push_back(p);
+        }
+    fluid.emplace_back(0.55, 2.0);  // a droplet far above
+    fluid.emplace_back(0.56, 2.05);
+    SurfaceRule rule;
+    rule.halfWidth = 0.05;
+    rule.radius = 0.26;
+    rule.dx = dx;
+    const std::vector<double> xs{0.55, 1.05, 1.55, 5.0};
+    const std::vector<double> eta = surfaceElevation(fluid, xs, rule);
+    for (int k = 0; k < 3; ++k) {
+        // The top particle of column x is the highest lattice row below 0.5 x; eta is its top, + dx/2.
+        double top = -1.0 + 0.5 * dx;
+        while (top + dx < 0.5 * xs[k]) top += dx;
+        EXPECT_NEAR(eta[k], top + 0.5 * dx, 1e-9) << "x = " << xs[k];  // not the droplet at y = 2
+    }
+    EXPECT_TRUE(std::isnan(eta[3]));  // no water there
+}
+
+TEST(WakeMetrics, TimeStatisticsSkipMissingSamples) {
+    const std::vector<double> xi{0.0, 1.0};
+    const std::vector<std::vector<double>> samples{{1.0, 2.0}, {3.0, std::nan("")}, {5.0, 4.0}};
+    const WakeProfile p = timeStatistics(xi, samples);
+    EXPECT_DOUBLE_EQ(p.mean[0], 3.0);
+    EXPECT_DOUBLE_EQ(p.rms[0], std::sqrt(8.0 / 3.0));
+    EXPECT_DOUBLE_EQ(p.mean[1], 3.0);
+    EXPECT_DOUBLE_EQ(p.rms[1], 1.0);
+}
+
+TEST(WakeMetrics, CrestsOfASyntheticWake) {
+    // eta = -cos(2 pi xi / lambda): a trough at the transom, crests at lambda/2 and 3 lambda/2.
+    const double lambda0 = 25.0, lambda = 22.0, a = 0.9;
+    WakeProfile p;
+    for (double xi = 0; xi <= 3 * lambda0; xi += 0.5) {
+        p.xi.push_back(xi);
+        p.mean.push_back(-a * std::cos(2 * M_PI * xi / lambda));
+        p.rms.push_back(xi == 10.0 ? 0.4 : 0.1);
+    }
+    const CrestMetrics m = analyseCrests(p, lambda0);
+    ASSERT_TRUE(m.found);
+    EXPECT_NEAR(m.xi1, 0.5 * lambda, 0.5);
+    EXPECT_NEAR(m.xi2, 1.5 * lambda, 0.5);
+    EXPECT_NEAR(m.lambda, lambda, 0.5);
+    EXPECT_NEAR(m.a1, a, 0.01);
+    EXPECT_NEAR(m.a2, a, 0.01);
+    EXPECT_NEAR(m.trough, -a, 0.01);
+    EXPECT_NEAR(m.slope1, 2 * M_PI * a / lambda, 0.01);  // max |d eta / d xi| of a sinusoid
+    EXPECT_NEAR(m.steepness, 2 * a / lambda, 0.01);
+    EXPECT_DOUBLE_EQ(m.maxRms, 0.4);
+    EXPECT_DOUBLE_EQ(m.xiMaxRms, 10.0);
+}
+
+TEST(WakeMetrics, FiniteDepthShortensTheWave) {
+    // lambda = lambda0 tanh(2 pi d / lambda): 0.4% shorter at d = lambda0/2, about 7% at lambda0/4
+    // (VALIDATION.md section 3.1).
+    EXPECT_NEAR(finiteDepthWavelength(1.0, 0.5), 0.996, 0.001);
+    EXPECT_NEAR(finiteDepthWavelength(1.0, 0.25), 0.93, 0.01);
+    const double l = finiteDepthWavelength(1.0, 0.3);
+    EXPECT_NEAR(l, std::tanh(2 * M_PI * 0.3 / l), 1e-12);
+}
+
+TEST(Transom, LayoutLeavesRoomForTheWakeAndTheBody) {
+    TransomParams p;
+    p.froude = 2.5;
+    const TransomLayout L = transomLayout(p);
+    EXPECT_NEAR(L.lambda0 / L.T, 2 * M_PI * 2.5 * 2.5, 1e-9);  // 39.27
+    // At the window start the body has travelled 6 lambda0 after the ramp: wake of 3 lambda0.
+    EXPECT_GE(L.transomX(L.windowStart) - L.transomStart, 6.0 * L.lambda0);
+    // The bow stops at least half a wavelength before the far wall.
+    EXPECT_LE(L.transomX(L.endTime) + p.bodyLength * L.T, L.tankLength - 0.5 * L.lambda0 + L.dx);
+    EXPECT_GE(L.depth, L.lambda0 / 3.0 - L.dx);
+    // The body: the transom face and the sloped bow.
+    EXPECT_TRUE(insideTransomBody(p, L.T, 0.1, -0.9, 0.0));
+    EXPECT_FALSE(insideTransomBody(p, L.T, -0.1, -0.5, 0.0));
+    EXPECT_FALSE(insideTransomBody(p, L.T, 9.5, -0.5, 0.0));  // under the bow slope
+    EXPECT_TRUE(insideTransomBody(p, L.T, 9.5, -0.1, 0.0));
+}
