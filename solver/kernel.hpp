@@ -3,6 +3,7 @@
 
 #include "solver/types.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sph {
@@ -38,18 +39,15 @@ class CubicSplineKernel {
         return 0.0;
     }
 
-    // W(r) and gradFactor(r) together, sharing q and (2 - q); r > 0 expected for the gradient's 1/r
-    // branch (at r = 0 the q < 1 branch applies).
+    // W(r) and gradFactor(r) together, without branches: with t = max(2 - q, 0) and s = max(1 - q, 0),
+    // W = alpha_D (t^3/4 - s^3) and dW/dq = alpha_D (3 s^2 - 3 t^2/4), which is the piecewise form
+    // above on both intervals. q is floored at 1e-9, where the pair vector (and so the gradient) is 0.
     void evaluate(Real r, Real& W, Real& F) const {
-        const Real q = r * invH_;
-        if (q < 1.0) {
-            W = alphaD_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-            F = alphaD_ * invH_ * invH_ * (-3.0 + 2.25 * q);
-        } else {
-            const Real t = q < 2.0 ? 2.0 - q : 0.0;
-            W = alphaD_ * 0.25 * t * t * t;
-            F = -alphaD_ * 0.75 * t * t * invH_ * invH_ / q;
-        }
+        const Real q = std::max(r * invH_, 1e-9);
+        const Real t = std::max(2.0 - q, 0.0);
+        const Real s = std::max(1.0 - q, 0.0);
+        W = alphaD_ * (0.25 * t * t * t - s * s * s);
+        F = alphaD_ * invH_ * invH_ * (3.0 * s * s - 0.75 * t * t) / q;
     }
 
   private:

@@ -4,6 +4,7 @@
 #include "neighbors/cell_grid.hpp"
 #include "solver/pair.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sph {
@@ -15,7 +16,13 @@ template <class... Terms> struct TermList {
     }
 };
 
-// Sums the terms over the neighbours (within the kernel support, b = a included) of particle a.
+// Candidates of a cell-row range are compacted into this many neighbour indices at a time.
+constexpr int kNeighborChunk = 128;
+
+// Sums the terms over the neighbours b != a within the kernel support of particle a. Each cell-row
+// range is first compacted, without branches, into the indices of the true neighbours; the terms then
+// run over that short list, so the accept/reject pattern of a disordered flow costs no mispredicted
+// branches. The order of the neighbours, and so of the sums, is fixed.
 template <class Kernel, class Terms>
 RateAccumulator sumOverNeighbors(const RateInputs& in, const neighbors::CellGrid& grid, const Kernel& kernel,
                                  int a) {
@@ -23,16 +30,26 @@ RateAccumulator sumOverNeighbors(const RateInputs& in, const neighbors::CellGrid
     const Real support2 = kernel.radius() * kernel.radius();
     const Vec ra = ps.r[a];
     const Vec va = ps.v[a];
+    const Real rhoa = ps.rho[a];
     RateAccumulator acc;
+    int list[kNeighborChunk];
     grid.forEachNeighborRange(grid.cellOf(a), [&](int begin, int end) {
-        for (int b = begin; b < end; ++b) {
-            const Vec rab = ra - ps.r[b];
-            const Real r2 = rab.squaredNorm();
-            if (r2 >= support2) continue;
-            Real W, F;
-            kernel.evaluate(std::sqrt(r2), W, F);
-            const PairContext q{a, b, rab, va - ps.v[b], r2, W, F * rab, 2.0 / (ps.rho[a] + ps.rho[b])};
-            Terms::accumulate(in, q, acc);
+        for (int first = begin; first < end; first += kNeighborChunk) {
+            const int last = std::min(end, first + kNeighborChunk);
+            int count = 0;
+            for (int b = first; b < last; ++b) {
+                list[count] = b;
+                count += ((ra - ps.r[b]).squaredNorm() < support2) & (b != a);
+            }
+            for (int k = 0; k < count; ++k) {
+                const int b = list[k];
+                const Vec rab = ra - ps.r[b];
+                const Real r2 = rab.squaredNorm();
+                Real W, F;
+                kernel.evaluate(std::sqrt(r2), W, F);
+                const PairContext q{a, b, rab, va - ps.v[b], r2, W, F * rab, 2.0 / (rhoa + ps.rho[b])};
+                Terms::accumulate(in, q, acc);
+            }
         }
     });
     return acc;
