@@ -68,6 +68,7 @@ struct CaseInfo {
     std::string description;
     std::string resolutionMeaning; // what --resolution counts, e.g. "particles across the column width a"
     std::function<CaseSetup(const RunOverrides&)> make;
+    double coarseResolution = 8.0;    // coarsest sensible --resolution (smoke tests, quick looks)
     bool takesFroude = false;         // accepts --froude
     bool takesDraft = false;          // accepts --draft
     bool hasPaperResolution = false;  // accepts --resolution paper

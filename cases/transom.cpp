@@ -134,6 +134,7 @@ CaseSetup makeTransom(const RunOverrides& o, const std::string& name, double fro
 CaseInfo transomInfo(const std::string& name, const std::string& description, double froude) {
     CaseInfo info{name, description, "particles across the draft T, or 'paper' (about 480,000 particles)",
                   [name, froude](const RunOverrides& o) { return makeTransom(o, name, froude); }};
+    info.coarseResolution = 2.0;
     info.takesFroude = name == "transom";
     info.takesDraft = true;
     info.hasPaperResolution = true;

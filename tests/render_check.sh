@@ -12,12 +12,12 @@ if ! command -v pvbatch >/dev/null || ! command -v xvfb-run >/dev/null || [ ! -d
 fi
 out=${RENDER_OUT:-$(mktemp -d)}
 mkdir -p "$out"
-# Fn_T = 2.5, T = 1 m, 3 particles per draft, 6 s: the body has ramped up and left a ventilated stern.
-"$exe" --case transom_fn2.5 --resolution 3 --end-time 6 --output-interval 1 --output "$out/run" > "$out/run.log" 2>&1 ||
+# Fn_T = 2.5, T = 1 m, 2 particles per draft, 4 s: the body has ramped up and left a ventilated stern.
+"$exe" --case transom_fn2.5 --resolution 2 --end-time 4 --output-interval 1 --output "$out/run" > "$out/run.log" 2>&1 ||
     { echo "render_check: the transom run failed:"; tail -3 "$out/run.log"; exit 1; }
 lambda0=$(awk 'BEGIN { print 2 * 3.14159265358979 * 2.5 * 2.5 }')
 PYTHONPATH="$modules" xvfb-run -a -s "-screen 0 1600x900x24" \
-    pvbatch "$src/scripts/render_transom.py" "$out/run/transom_fn2.5.pvd" "$out/stern.png" 1 "$lambda0" 0.3333 \
+    pvbatch "$src/scripts/render_transom.py" "$out/run/transom_fn2.5.pvd" "$out/stern.png" 1 "$lambda0" 0.5 \
     > "$out/render.log" 2>&1 || { echo "render_check: pvbatch failed:"; tail -5 "$out/render.log"; exit 1; }
 grep "render_transom:" "$out/render.log"
 [ -f "$out/stern.png" ] || { echo "render_check: no PNG written"; exit 1; }

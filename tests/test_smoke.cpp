@@ -22,7 +22,7 @@ TEST_P(CaseSmoke, RunsAFewStepsAndWritesAReadableSeries) {
     const cases::CaseInfo* info = cases::findCase(GetParam());
     ASSERT_NE(info, nullptr);
     cases::RunOverrides o;
-    o.resolution = 8;
+    o.resolution = info->coarseResolution;
     cases::CaseSetup probe = info->make(o);
     // About 30 steps: dt ~ CFL h / c0.
     const double dt = probe.settings.cfl * probe.settings.h() / probe.settings.eos.c0;
@@ -57,8 +57,12 @@ TEST_P(CaseSmoke, RunsAFewStepsAndWritesAReadableSeries) {
         reader->Update();
         vtkUnstructuredGrid* grid = reader->GetOutput();
         ASSERT_EQ(grid->GetNumberOfPoints(), particles) << "frame " << k;
-        for (const char* name : {"Velocity", "Pressure", "Density", "Type", "ID"}) {
-            vtkDataArray* array = grid->GetPointData()->GetArray(name);
+        std::vector<std::string> names;
+        for (io::OutputField f : setup.outputFields) names.push_back(io::fieldName(f));
+        for (const io::ExtraField& e : setup.extraFields) names.push_back(e.name);
+        EXPECT_EQ(grid->GetPointData()->GetNumberOfArrays(), static_cast<int>(names.size()));
+        for (const std::string& name : names) {
+            vtkDataArray* array = grid->GetPointData()->GetArray(name.c_str());
             ASSERT_NE(array, nullptr) << name;
             EXPECT_EQ(array->GetNumberOfTuples(), particles) << name;
         }
