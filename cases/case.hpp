@@ -32,9 +32,9 @@ struct RunOverrides {
     std::optional<double> eps;            // [-]
     std::optional<int> filterInterval;    // [steps]
     std::optional<ViscosityModel> viscosity;
-    bool paperResolution = false;          // --resolution paper (cases that have one)
-    std::optional<double> froude;          // transom: Fn_T [-]
-    std::optional<double> draft;           // transom: T [m]
+    bool paperResolution = false; // --resolution paper (cases that have one)
+    std::optional<double> froude; // transom: Fn_T [-]
+    std::optional<double> draft;  // transom: T [m]
 };
 
 // Something a case records while it runs (front position, wave cuts, ...), in CSV in the output folder.
@@ -68,10 +68,10 @@ struct CaseInfo {
     std::string description;
     std::string resolutionMeaning; // what --resolution counts, e.g. "particles across the column width a"
     std::function<CaseSetup(const RunOverrides&)> make;
-    double coarseResolution = 8.0;    // coarsest sensible --resolution (smoke tests, quick looks)
-    bool takesFroude = false;         // accepts --froude
-    bool takesDraft = false;          // accepts --draft
-    bool hasPaperResolution = false;  // accepts --resolution paper
+    double coarseResolution = 8.0;   // coarsest sensible --resolution (smoke tests, quick looks)
+    bool takesFroude = false;        // accepts --froude
+    bool takesDraft = false;         // accepts --draft
+    bool hasPaperResolution = false; // accepts --resolution paper
 };
 
 // Throws std::invalid_argument if the overrides use an option the case does not take.

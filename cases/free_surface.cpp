@@ -9,7 +9,8 @@
 
 namespace sph::cases {
 
-std::vector<Real> surfaceElevation(const std::vector<Vec>& fluid, const std::vector<Real>& xs, const SurfaceRule& rule) {
+std::vector<Real> surfaceElevation(const std::vector<Vec>& fluid, const std::vector<Real>& xs,
+                                   const SurfaceRule& rule) {
     std::vector<Real> eta(xs.size(), std::numeric_limits<Real>::quiet_NaN());
     if (xs.empty()) return eta;
     const auto [xLo, xHi] = std::minmax_element(xs.begin(), xs.end());
@@ -53,9 +54,10 @@ std::vector<Real> surfaceElevation(const std::vector<Vec>& fluid, const std::vec
         if (below < rule.minBelow) continue;
         for (auto it = first; it != order.end() && xs[*it] <= p.x() + rule.halfWidth; ++it)
             if (p.x() >= xs[*it] - rule.halfWidth && p.x() < xs[*it] + rule.halfWidth)
-                eta[*it] = std::isnan(eta[*it]) ? p.y() + 0.5 * rule.dx : std::max(eta[*it], p.y() + 0.5 * rule.dx);
+                eta[*it] =
+                    std::isnan(eta[*it]) ? p.y() + 0.5 * rule.dx : std::max(eta[*it], p.y() + 0.5 * rule.dx);
     }
     return eta;
 }
 
-}  // namespace sph::cases
+} // namespace sph::cases

@@ -12,14 +12,15 @@ namespace sph::cases {
 // a droplet or a thin sheet of spray has fewer, so it is skipped. Particles below yMin are ignored;
 // a bin with no qualifying particle has elevation NaN.
 struct SurfaceRule {
-    Real halfWidth = 0.0;  // half width of a column bin [m]
-    Real radius = 0.0;     // neighbour radius [m], the kernel support 2h
-    int minBelow = 4;      // fluid neighbours below a surface particle [-]
-    Real dx = 0.0;         // particle spacing [m]
-    Real yMin = -1e300;    // lowest elevation considered [m]
+    Real halfWidth = 0.0; // half width of a column bin [m]
+    Real radius = 0.0;    // neighbour radius [m], the kernel support 2h
+    int minBelow = 4;     // fluid neighbours below a surface particle [-]
+    Real dx = 0.0;        // particle spacing [m]
+    Real yMin = -1e300;   // lowest elevation considered [m]
 };
 
 // Elevation [m] at each bin centre in xs, from the fluid positions.
-std::vector<Real> surfaceElevation(const std::vector<Vec>& fluid, const std::vector<Real>& xs, const SurfaceRule& rule);
+std::vector<Real> surfaceElevation(const std::vector<Vec>& fluid, const std::vector<Real>& xs,
+                                   const SurfaceRule& rule);
 
-}  // namespace sph::cases
+} // namespace sph::cases

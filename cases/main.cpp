@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
     app.add_option("--resolution", resolution,
                    "Particles across the case's reference length (see the case list) [-], or 'paper' for the "
                    "transom; default: the case's");
-    app.add_option("--froude", o.froude, "Transom: draft Froude number Fn_T = U / sqrt(g T) [-]; default 2.5");
+    app.add_option("--froude", o.froude,
+                   "Transom: draft Froude number Fn_T = U / sqrt(g T) [-]; default 2.5");
     app.add_option("--draft", o.draft, "Transom: draft T [m]; default 1");
     app.add_option("--end-time", o.endTime, "Simulated time to run [s]; default: the case's");
     app.add_option("--output-interval", o.outputInterval,
@@ -90,7 +91,8 @@ int main(int argc, char** argv) {
                 used = 0;
             }
             if (used != resolution.size())
-                throw std::invalid_argument("--resolution must be a number or 'paper', got '" + resolution + "'");
+                throw std::invalid_argument("--resolution must be a number or 'paper', got '" + resolution +
+                                            "'");
         }
         const sph::cases::CaseInfo& info = *sph::cases::findCase(caseName);
         sph::cases::checkCaseOptions(info, o);

@@ -4,8 +4,8 @@
 namespace sph::cases {
 
 const std::vector<CaseInfo>& registeredCases() {
-    static const std::vector<CaseInfo> cases{damBreakCase(), hydrostaticTankCase(), transomCase(), transomFn2Case(),
-                                                transomFn25Case()};
+    static const std::vector<CaseInfo> cases{damBreakCase(), hydrostaticTankCase(), transomCase(),
+                                             transomFn2Case(), transomFn25Case()};
     return cases;
 }
 

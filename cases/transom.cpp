@@ -14,16 +14,18 @@
 namespace sph::cases {
 namespace {
 
-constexpr double kPaperParticles = 480000.0;  // the paper's particle count (its section 6)
+constexpr double kPaperParticles = 480000.0; // the paper's particle count (its section 6)
 
 double rampDistance(double U, double tRamp, double t) {
     if (t >= tRamp) return U * (t - 0.5 * tRamp);
     return 0.5 * U * (t - tRamp / M_PI * std::sin(M_PI * t / tRamp));
 }
 
-}  // namespace
+} // namespace
 
-double TransomLayout::transomX(double t) const { return transomStart + rampDistance(U, rampTime, std::max(t, 0.0)); }
+double TransomLayout::transomX(double t) const {
+    return transomStart + rampDistance(U, rampTime, std::max(t, 0.0));
+}
 
 TransomLayout transomLayout(const TransomParams& p) {
     TransomLayout L;
@@ -54,17 +56,13 @@ bool insideTransomBody(const TransomParams& p, double T, double xRel, double y, 
 double transomFluidArea(const TransomParams& p) {
     TransomParams unit = p;
     unit.draft = 1.0;
-    unit.resolution = 1e6;  // no snapping
+    unit.resolution = 1e6; // no snapping
     const TransomLayout L = transomLayout(unit);
     const double submerged = (p.bodyLength - p.bowLength) + 0.5 * p.bowLength;
     return L.tankLength * L.depth - submerged;
 }
 
-namespace {
-
-CaseSetup makeTransom(const RunOverrides& o, const std::string& name, double froude) {
-    TransomParams p;
-    p.froude = froude;
+CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::string& name) {
     if (o.froude) {
         if (!std::isfinite(*o.froude) || *o.froude < 0.5 || *o.froude > 6.0)
             throw std::invalid_argument("--froude must be in [0.5, 6], got " + std::to_string(*o.froude));
@@ -103,8 +101,9 @@ CaseSetup makeTransom(const RunOverrides& o, const std::string& name, double fro
         if (!insideTransomBody(p, L.T, fluid.r[a].x() - L.transomStart, fluid.r[a].y(), -0.25 * L.dx))
             setup.particles.add(fluid.r[a], Vec::Zero(), fluid.rho[a], fluid.m[a], ParticleType::Fluid);
     ParticleSet body;
-    addBoundaryBlock(body, Vec(L.transomStart, -L.T), Vec(L.transomStart + p.bodyLength * L.T, p.freeboard * L.T),
-                     L.dx, ParticleType::Body, rhoAt);
+    addBoundaryBlock(body, Vec(L.transomStart, -L.T),
+                     Vec(L.transomStart + p.bodyLength * L.T, p.freeboard * L.T), L.dx, ParticleType::Body,
+                     rhoAt);
     for (int a = 0; a < body.size(); ++a)
         if (insideTransomBody(p, L.T, body.r[a].x() - L.transomStart, body.r[a].y(), 0.0))
             setup.particles.add(body.r[a], Vec::Zero(), body.rho[a], body.m[a], ParticleType::Body);
@@ -116,7 +115,8 @@ CaseSetup makeTransom(const RunOverrides& o, const std::string& name, double fro
     setup.outputFields = {io::OutputField::Velocity, io::OutputField::Pressure, io::OutputField::Type};
     setup.extraFields.push_back({"Xi", [L](const ParticleSet& ps, double t, float* out) {
                                      const double xt = L.transomX(t);
-                                     for (int a = 0; a < ps.size(); ++a) out[a] = static_cast<float>(xt - ps.r[a].x());
+                                     for (int a = 0; a < ps.size(); ++a)
+                                         out[a] = static_cast<float>(xt - ps.r[a].x());
                                  }});
     setup.probes.push_back(std::make_unique<TransomProbe>(p, L, s.h()));
 
@@ -124,16 +124,22 @@ CaseSetup makeTransom(const RunOverrides& o, const std::string& name, double fro
     note << std::setprecision(4) << "Fn_T = " << p.froude << ", T = " << L.T << " m, U = " << L.U
          << " m/s, lambda0 = " << L.lambda0 / L.T << " T, finite-depth lambda = " << L.lambdaDepth / L.lambda0
          << " lambda0; body " << p.bodyLength << " T long (sloped bow " << p.bowLength << " T), freeboard "
-         << p.freeboard << " T; tank " << L.tankLength / L.T << " T x depth " << L.depth / L.T
-         << " T; ramp " << p.rampTime << " T/U; window " << L.windowStart << "-" << L.endTime
+         << p.freeboard << " T; tank " << L.tankLength / L.T << " T x depth " << L.depth / L.T << " T; ramp "
+         << p.rampTime << " T/U; window " << L.windowStart << "-" << L.endTime
          << " s; effective Reynolds number 0.8 (T/h)/alpha = " << 0.8 * (L.T / s.h()) / s.alpha;
     setup.notes.push_back(note.str());
     return setup;
 }
 
+namespace {
+
 CaseInfo transomInfo(const std::string& name, const std::string& description, double froude) {
     CaseInfo info{name, description, "particles across the draft T, or 'paper' (about 480,000 particles)",
-                  [name, froude](const RunOverrides& o) { return makeTransom(o, name, froude); }};
+                  [name, froude](const RunOverrides& o) {
+                      TransomParams p;
+                      p.froude = froude;
+                      return makeTransomSetup(p, o, name);
+                  }};
     info.coarseResolution = 2.0;
     info.takesFroude = name == "transom";
     info.takesDraft = true;
@@ -141,17 +147,18 @@ CaseInfo transomInfo(const std::string& name, const std::string& description, do
     return info;
 }
 
-}  // namespace
+} // namespace
 
 CaseInfo transomCase() {
-    return transomInfo("transom", "rectangular body of draft T towed at Fn_T = U/sqrt(gT) (--froude, default 2.5)",
-                       2.5);
+    return transomInfo("transom",
+                       "rectangular body of draft T towed at Fn_T = U/sqrt(gT) (--froude, default 2.5)", 2.5);
 }
 CaseInfo transomFn2Case() {
-    return transomInfo("transom_fn2", "transom stern at Fn_T = 2: large fluctuations, partly ventilated", 2.0);
+    return transomInfo("transom_fn2", "transom stern at Fn_T = 2: large fluctuations, partly ventilated",
+                       2.0);
 }
 CaseInfo transomFn25Case() {
     return transomInfo("transom_fn2.5", "transom stern at Fn_T = 2.5: ventilated, breaking first crest", 2.5);
 }
 
-}  // namespace sph::cases
+} // namespace sph::cases

@@ -4,28 +4,30 @@
 
 #include "solver/types.hpp"
 
+#include <string>
+
 namespace sph::cases {
 
 // Lengths in units of the draft T, times in units of T / U, unless stated.
 struct TransomParams {
-    double froude = 2.5;            // Fn_T = U / sqrt(g T) [-]
-    double draft = 1.0;             // T [m]
-    double resolution = 4.0;        // particles across the draft, T / dx [-]
-    double bodyLength = 10.0;       // body length L_b / T, transom to bow
-    double bowLength = 3.0;         // length of the sloped bow / T: the bottom rises from -T to 0
-    double freeboard = 2.0;         // body top above the still water / T
-    double depthOverLambda0 = 1.0 / 3.0;  // water depth / lambda0
-    double rampTime = 5.0;          // speed ramp (1 - cos) / 2 over this time [T / U]
-    double startGap = 0.25;         // initial transom distance from the back wall / lambda0
-    double developLengths = 6.0;    // travel after the ramp before the window / lambda0 (wake 3 lambda0)
-    double windowLengths = 1.0;     // travel during the averaging window / lambda0
-    double aheadGap = 0.5;          // room ahead of the bow at the end / lambda0
-    double wakeLengths = 3.0;       // stations from xi = 0 to this / lambda0
-    double stationSpacing = 0.5;    // station spacing / T
-    double sampleInterval = 0.5;    // eta sampling interval [T / U]
-    double outputInterval = 2.5;    // frame interval [T / U]
-    double c0Factor = 10.0;         // c0 / U [-]
-    double alpha = 0.02;            // artificial viscosity [-]
+    double froude = 2.5;                 // Fn_T = U / sqrt(g T) [-]
+    double draft = 1.0;                  // T [m]
+    double resolution = 4.0;             // particles across the draft, T / dx [-]
+    double bodyLength = 10.0;            // body length L_b / T, transom to bow
+    double bowLength = 3.0;              // length of the sloped bow / T: the bottom rises from -T to 0
+    double freeboard = 2.0;              // body top above the still water / T
+    double depthOverLambda0 = 1.0 / 3.0; // water depth / lambda0
+    double rampTime = 5.0;               // speed ramp (1 - cos) / 2 over this time [T / U]
+    double startGap = 0.25;              // initial transom distance from the back wall / lambda0
+    double developLengths = 6.0;         // travel after the ramp before the window / lambda0 (wake 3 lambda0)
+    double windowLengths = 1.0;          // travel during the averaging window / lambda0
+    double aheadGap = 0.5;               // room ahead of the bow at the end / lambda0
+    double wakeLengths = 3.0;            // stations from xi = 0 to this / lambda0
+    double stationSpacing = 0.5;         // station spacing / T
+    double sampleInterval = 0.5;         // eta sampling interval [T / U]
+    double outputInterval = 2.5;         // frame interval [T / U]
+    double c0Factor = 10.0;              // c0 / U [-]
+    double alpha = 0.02;                 // artificial viscosity [-]
 };
 
 // Sizes and times derived from the parameters, in SI units.
@@ -38,7 +40,7 @@ struct TransomLayout {
     double lambdaDepth = 0;  // finite-depth linear wavelength [m]
     double depth = 0;        // water depth [m]
     double tankLength = 0;   // [m]
-    double transomStart = 0;  // initial x of the transom face [m]
+    double transomStart = 0; // initial x of the transom face [m]
     double rampTime = 0;     // [s]
     double windowStart = 0;  // start of the averaging window [s]
     double endTime = 0;      // [s]
@@ -53,7 +55,14 @@ TransomLayout transomLayout(const TransomParams& p);
 // the bow) to the freeboard. True if (x, y) relative to the transom's x lies within it, shrunk by `inset`.
 bool insideTransomBody(const TransomParams& p, double T, double xRel, double y, double inset);
 
+struct CaseSetup;
+struct RunOverrides;
+
+// The transom case for these parameters (the resolution and Froude number of p, unless the
+// overrides set them), named `name`.
+CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::string& name);
+
 // Fluid area [T^2] of the initial tank (for sizing runs, e.g. the paper's 480,000 particles).
 double transomFluidArea(const TransomParams& p);
 
-}  // namespace sph::cases
+} // namespace sph::cases

@@ -71,7 +71,8 @@ void TransomProbe::sample(const Simulation& sim) {
     row.insert(row.end(), eta.begin(), eta.end());
     csv_->writeRow(row);
     matrix_ << t * layout_.U / layout_.T;
-    for (double e : eta) matrix_ << ' ' << (std::isnan(e) ? std::string("NaN") : std::to_string(e / layout_.T));
+    for (double e : eta)
+        matrix_ << ' ' << (std::isnan(e) ? std::string("NaN") : std::to_string(e / layout_.T));
     matrix_ << '\n' << std::flush;
     if (t >= layout_.windowStart) {
         window_.push_back(eta);
@@ -79,9 +80,20 @@ void TransomProbe::sample(const Simulation& sim) {
     }
 }
 
-void TransomProbe::finish(const Simulation&, std::ostream& summary) {
+void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
     const double T = layout_.T;
     TransomResults& r = results_;
+    const ParticleSet& ps = sim.particles();
+    const neighbors::Box& box = sim.settings().domain;
+    const double xt = layout_.transomX(sim.time());
+    for (int a = 0; a < ps.size(); ++a) {
+        const Vec& x = ps.r[a];
+        if (ps.type[a] == ParticleType::Body)
+            r.boundaryLost += !insideTransomBody(p_, T, x.x() - xt, x.y(), -0.5 * layout_.dx);
+        else if (ps.type[a] == ParticleType::Wall)
+            r.boundaryLost +=
+                !(x.x() >= box.lo.x() && x.x() <= box.hi.x() && x.y() >= box.lo.y() && x.y() <= box.hi.y());
+    }
     r.windowSamples = static_cast<int>(window_.size());
     r.profile = timeStatistics(xi_, window_);
     r.crests = analyseCrests(r.profile, layout_.lambda0);
@@ -95,10 +107,11 @@ void TransomProbe::finish(const Simulation&, std::ostream& summary) {
     r.meanWettedHeight = window_.empty() ? 0.0 : wettedSum / window_.size();
     r.lambdaOverLambda0 = r.crests.lambda / layout_.lambda0;
 
-    io::CsvWriter profile(dir_ / "profile.csv", {"xi_m", "xi_over_T", "xi_over_lambda0", "mean_eta_over_T",
-                                                 "rms_eta_over_T"});
+    io::CsvWriter profile(dir_ / "profile.csv",
+                          {"xi_m", "xi_over_T", "xi_over_lambda0", "mean_eta_over_T", "rms_eta_over_T"});
     for (size_t k = 0; k < xi_.size(); ++k)
-        profile.writeRow({xi_[k], xi_[k] / T, xi_[k] / layout_.lambda0, r.profile.mean[k] / T, r.profile.rms[k] / T});
+        profile.writeRow(
+            {xi_[k], xi_[k] / T, xi_[k] / layout_.lambda0, r.profile.mean[k] / T, r.profile.rms[k] / T});
     const CrestMetrics& c = r.crests;
     const std::vector<std::pair<std::string, double>> metrics{
         {"froude", p_.froude},
@@ -119,7 +132,8 @@ void TransomProbe::finish(const Simulation&, std::ostream& summary) {
         {"xi_max_rms_over_T", c.xiMaxRms / T},
         {"dry_fraction", r.dryFraction},
         {"mean_wetted_height_over_T", r.meanWettedHeight / T},
-        {"max_fluid_in_body", r.maxFluidInBody}};
+        {"max_fluid_in_body", r.maxFluidInBody},
+        {"boundary_particles_lost", r.boundaryLost}};
     std::ostringstream csv;
     csv << "metric,value\n" << std::setprecision(8);
     for (const auto& [name, value] : metrics) csv << name << ',' << value << '\n';
@@ -135,9 +149,11 @@ void TransomProbe::finish(const Simulation&, std::ostream& summary) {
             << layout_.lambdaDepth / layout_.lambda0 << "), steepness " << c.steepness
             << ", max RMS(eta)/T = " << c.maxRms / T << " at xi = " << c.xiMaxRms / T << " T\n"
             << "  transom dry " << 100.0 * r.dryFraction << "% of the window, mean wetted height "
-            << r.meanWettedHeight / T << " T; most fluid particles inside the body at a sample: " << r.maxFluidInBody
-            << "\n";
-    if (!c.found) summary << "  WARNING: crests not found in the mean profile (window too short or wake undeveloped)\n";
+            << r.meanWettedHeight / T
+            << " T; most fluid particles inside the body at a sample: " << r.maxFluidInBody
+            << ", boundary particles lost: " << r.boundaryLost << "\n";
+    if (!c.found)
+        summary << "  WARNING: crests not found in the mean profile (window too short or wake undeveloped)\n";
 }
 
-}  // namespace sph::cases
+} // namespace sph::cases

@@ -14,10 +14,11 @@ namespace sph::cases {
 struct TransomResults {
     CrestMetrics crests;
     WakeProfile profile;
-    double dryFraction = 0.0;       // fraction of window samples with a dry transom face [-]
-    double meanWettedHeight = 0.0;  // time mean over the window of the wetted face height [m]
+    double dryFraction = 0.0;      // fraction of window samples with a dry transom face [-]
+    double meanWettedHeight = 0.0; // time mean over the window of the wetted face height [m]
     int windowSamples = 0;
-    int maxFluidInBody = 0;         // most fluid particles found inside the body at one sample
+    int maxFluidInBody = 0; // most fluid particles found inside the body at one sample
+    int boundaryLost = 0;   // at the end: body particles off the body outline, walls off the domain
     double lambdaOverLambda0 = 0.0;
 };
 
@@ -29,7 +30,7 @@ struct TransomResults {
 // and metrics.csv.
 class TransomProbe : public Probe {
   public:
-    static constexpr double kDryHeight = 0.25;  // dry transom: wetted height below this / T
+    static constexpr double kDryHeight = 0.25; // dry transom: wetted height below this / T
 
     TransomProbe(const TransomParams& p, const TransomLayout& layout, double h);
     void open(const std::filesystem::path& dir) override;
@@ -53,4 +54,4 @@ class TransomProbe : public Probe {
     TransomResults results_;
 };
 
-}  // namespace sph::cases
+} // namespace sph::cases

@@ -48,7 +48,7 @@ double maxSlope(const WakeProfile& p, int from, int to) {
     return slope;
 }
 
-}  // namespace
+} // namespace
 
 CrestMetrics analyseCrests(const WakeProfile& p, double lambda0) {
     CrestMetrics m;
@@ -77,4 +77,4 @@ double finiteDepthWavelength(double lambda0, double depth) {
     return lambda;
 }
 
-}  // namespace sph::cases
+} // namespace sph::cases

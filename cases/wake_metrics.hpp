@@ -7,9 +7,9 @@ namespace sph::cases {
 
 // Time statistics per station of eta(xi, t) over the steady window.
 struct WakeProfile {
-    std::vector<double> xi;    // distance behind the transom [m]
-    std::vector<double> mean;  // time mean of eta [m]
-    std::vector<double> rms;   // time RMS of eta minus its mean [m]
+    std::vector<double> xi;   // distance behind the transom [m]
+    std::vector<double> mean; // time mean of eta [m]
+    std::vector<double> rms;  // time RMS of eta minus its mean [m]
 };
 
 // Samples[k][s] is eta at time k and station s (NaN where no water was found: skipped).
@@ -23,12 +23,12 @@ WakeProfile timeStatistics(const std::vector<double>& xi, const std::vector<std:
 struct CrestMetrics {
     bool found = false;
     double a1 = 0, xi1 = 0;          // first crest elevation and position [m]
-    double trough = 0, xiTrough = 0;  // trough between the crests [m]
+    double trough = 0, xiTrough = 0; // trough between the crests [m]
     double a2 = 0, xi2 = 0;          // second crest [m]
     double slope1 = 0, slope2 = 0;   // crest slopes [-]
     double lambda = 0;               // crest spacing [m]
     double steepness = 0;            // (a1 - trough) / lambda [-]
-    double maxRms = 0, xiMaxRms = 0;  // largest RMS of eta and its station [m]
+    double maxRms = 0, xiMaxRms = 0; // largest RMS of eta and its station [m]
 };
 
 CrestMetrics analyseCrests(const WakeProfile& p, double lambda0);
@@ -36,4 +36,4 @@ CrestMetrics analyseCrests(const WakeProfile& p, double lambda0);
 // Linear finite-depth wavelength: lambda = lambda0 tanh(2 pi d / lambda), by fixed-point iteration.
 double finiteDepthWavelength(double lambda0, double depth);
 
-}  // namespace sph::cases
+} // namespace sph::cases

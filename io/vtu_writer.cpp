@@ -81,8 +81,8 @@ std::string fieldName(OutputField f) {
     return "?";
 }
 
-void writeVtu(const std::filesystem::path& path, const ParticleSet& ps, const std::vector<OutputField>& fields,
-              const std::vector<ExtraField>& extras, double t) {
+void writeVtu(const std::filesystem::path& path, const ParticleSet& ps,
+              const std::vector<OutputField>& fields, const std::vector<ExtraField>& extras, double t) {
     const vtkIdType n = ps.size();
     vtkNew<vtkPoints> points;
     points->SetDataTypeToFloat();

@@ -15,7 +15,7 @@ sph_test(unit_tests unit OMP_WAIT_POLICY=PASSIVE
   test_integrator.cpp test_boundary_motion.cpp test_threads.cpp test_io.cpp
   test_wake_metrics.cpp)
 sph_test(smoke_tests smoke OMP_WAIT_POLICY=PASSIVE test_smoke.cpp)
-sph_test(validation_tests validation OMP_NUM_THREADS=1 test_validation.cpp)
+sph_test(validation_tests validation OMP_NUM_THREADS=1 test_validation.cpp test_transom_validation.cpp)
 
 add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:sph_omp>)
 set_tests_properties(cli_errors PROPERTIES LABELS smoke)

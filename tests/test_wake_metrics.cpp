@@ -19,7 +19,7 @@ TEST(FreeSurface, FindsTheTopOfAColumnAndSkipsSpray) {
             const Vec p((i + 0.5) * dx, -1.0 + (j + 0.5) * dx);
             if (p.y() < 0.5 * p.x()) fluid.push_back(p);
         }
-    fluid.emplace_back(0.55, 2.0);  // a droplet far above
+    fluid.emplace_back(0.55, 2.0); // a droplet far above
     fluid.emplace_back(0.56, 2.05);
     SurfaceRule rule;
     rule.halfWidth = 0.05;
@@ -31,9 +31,9 @@ TEST(FreeSurface, FindsTheTopOfAColumnAndSkipsSpray) {
         // The top particle of column x is the highest lattice row below 0.5 x; eta is its top, + dx/2.
         double top = -1.0 + 0.5 * dx;
         while (top + dx < 0.5 * xs[k]) top += dx;
-        EXPECT_NEAR(eta[k], top + 0.5 * dx, 1e-9) << "x = " << xs[k];  // not the droplet at y = 2
+        EXPECT_NEAR(eta[k], top + 0.5 * dx, 1e-9) << "x = " << xs[k]; // not the droplet at y = 2
     }
-    EXPECT_TRUE(std::isnan(eta[3]));  // no water there
+    EXPECT_TRUE(std::isnan(eta[3])); // no water there
 }
 
 TEST(WakeMetrics, TimeStatisticsSkipMissingSamples) {
@@ -63,7 +63,7 @@ TEST(WakeMetrics, CrestsOfASyntheticWake) {
     EXPECT_NEAR(m.a1, a, 0.01);
     EXPECT_NEAR(m.a2, a, 0.01);
     EXPECT_NEAR(m.trough, -a, 0.01);
-    EXPECT_NEAR(m.slope1, 2 * M_PI * a / lambda, 0.01);  // max |d eta / d xi| of a sinusoid
+    EXPECT_NEAR(m.slope1, 2 * M_PI * a / lambda, 0.01); // max |d eta / d xi| of a sinusoid
     EXPECT_NEAR(m.steepness, 2 * a / lambda, 0.01);
     EXPECT_DOUBLE_EQ(m.maxRms, 0.4);
     EXPECT_DOUBLE_EQ(m.xiMaxRms, 10.0);
@@ -82,7 +82,7 @@ TEST(Transom, LayoutLeavesRoomForTheWakeAndTheBody) {
     TransomParams p;
     p.froude = 2.5;
     const TransomLayout L = transomLayout(p);
-    EXPECT_NEAR(L.lambda0 / L.T, 2 * M_PI * 2.5 * 2.5, 1e-9);  // 39.27
+    EXPECT_NEAR(L.lambda0 / L.T, 2 * M_PI * 2.5 * 2.5, 1e-9); // 39.27
     // At the window start the body has travelled 6 lambda0 after the ramp: wake of 3 lambda0.
     EXPECT_GE(L.transomX(L.windowStart) - L.transomStart, 6.0 * L.lambda0);
     // The bow stops at least half a wavelength before the far wall.
@@ -91,6 +91,6 @@ TEST(Transom, LayoutLeavesRoomForTheWakeAndTheBody) {
     // The body: the transom face and the sloped bow.
     EXPECT_TRUE(insideTransomBody(p, L.T, 0.1, -0.9, 0.0));
     EXPECT_FALSE(insideTransomBody(p, L.T, -0.1, -0.5, 0.0));
-    EXPECT_FALSE(insideTransomBody(p, L.T, 9.5, -0.5, 0.0));  // under the bow slope
+    EXPECT_FALSE(insideTransomBody(p, L.T, 9.5, -0.5, 0.0)); // under the bow slope
     EXPECT_TRUE(insideTransomBody(p, L.T, 9.5, -0.1, 0.0));
 }

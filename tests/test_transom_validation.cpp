@@ -1,0 +1,97 @@
+// Validation of the transom stern runs against physical bounds (VALIDATION.md section 3), at a coarse
+// resolution that fits the suite: Fn_T = 2 and 2.5 run side by side, one thread each.
+#include "cases/case.hpp"
+#include "cases/run_case.hpp"
+#include "cases/transom.hpp"
+#include "cases/transom_probe.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+using namespace sph;
+using namespace sph::cases;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Particles per draft of the validation runs (the default is 4; see the README for both).
+constexpr double kResolution = 3.0;
+
+struct TransomRun {
+    TransomResults results;
+    double maxDensityDeviation = 0.0;
+    std::string log;
+};
+
+TransomRun runTransom(double froude) {
+    omp_set_num_threads(1);
+    TransomParams p;
+    p.froude = froude;
+    p.resolution = kResolution;
+    // Two developed wavelengths behind the transom at the window start are enough for the first two
+    // crests (at about lambda/2 and 3 lambda/2); the default run develops three.
+    p.developLengths = 4.0;
+    p.wakeLengths = 2.0;
+    std::ostringstream name;
+    name << "transom_validation_fn" << froude;
+    CaseSetup setup = makeTransomSetup(p, {}, name.str());
+    TransomRun run;
+    const fs::path dir = fs::temp_directory_path() / name.str();
+    fs::remove_all(dir);
+    std::ostringstream log;
+    runCase(setup, dir, log);
+    run.log = log.str();
+    run.results = dynamic_cast<TransomProbe&>(*setup.probes.front()).results();
+    std::ifstream diag(dir / "diagnostics.csv");
+    std::string line;
+    std::getline(diag, line);
+    while (std::getline(diag, line)) {
+        std::stringstream ss(line);
+        std::string cell;
+        for (int k = 0; k < 5; ++k) std::getline(ss, cell, ',');
+        run.maxDensityDeviation = std::max(run.maxDensityDeviation, std::stod(cell));
+    }
+    return run;
+}
+
+} // namespace
+
+// Bounds and their sources (VALIDATION.md section 3):
+// - lambda / lambda0 in [0.75, 1.05]: linear theory lambda0 = 2 pi U^2 / g, shortened down to about
+//   0.84 lambda0 by nonlinearity and further by viscosity (proposed there);
+// - wave steepness (crest-to-trough height / length) at most 0.141, the limiting Stokes wave;
+// - a1 / T in [0.5, 2]: linear theory puts the first crest about T above the still level;
+// - the transom is dry a larger fraction of the time at Fn_T = 2.5 than at 2 (Peltonen et al. 2021:
+//   wet at 1.75, critical at 2.66, dry at 3.17);
+// - no fluid particle inside the body; the density deviation below 3% (section 4: 1-3% is the
+//   usual WCSPH range, larger means c0 is too low).
+TEST(TransomValidation, Froude2And25AgainstPhysicalBounds) {
+    TransomRun fn2, fn25;
+    std::thread a([&] { fn2 = runTransom(2.0); });
+    std::thread b([&] { fn25 = runTransom(2.5); });
+    a.join();
+    b.join();
+    for (const TransomRun* run : {&fn2, &fn25}) {
+        std::cout << run->log;
+        const TransomResults& r = run->results;
+        const CrestMetrics& c = r.crests;
+        std::cout << "  max |rho/rho0 - 1| over the run = " << run->maxDensityDeviation << "\n";
+        ASSERT_TRUE(c.found) << run->log;
+        EXPECT_GT(r.windowSamples, 20);
+        EXPECT_EQ(r.maxFluidInBody, 0);
+        EXPECT_EQ(r.boundaryLost, 0);
+        EXPECT_LT(run->maxDensityDeviation, 0.03);
+        EXPECT_GE(r.lambdaOverLambda0, 0.75);
+        EXPECT_LE(r.lambdaOverLambda0, 1.05);
+        EXPECT_LE(c.steepness, 0.141);
+        EXPECT_GE(c.a1, 0.5); // T = 1 m
+        EXPECT_LE(c.a1, 2.0);
+    }
+    EXPECT_GT(fn25.results.dryFraction, fn2.results.dryFraction);
+}
