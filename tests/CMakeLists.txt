@@ -15,7 +15,15 @@ sph_test(unit_tests unit OMP_WAIT_POLICY=PASSIVE
   test_integrator.cpp test_boundary_motion.cpp test_threads.cpp test_io.cpp
   test_wake_metrics.cpp)
 sph_test(smoke_tests smoke OMP_WAIT_POLICY=PASSIVE test_smoke.cpp)
-sph_test(validation_tests validation OMP_NUM_THREADS=1 test_validation.cpp test_transom_validation.cpp)
+sph_test(validation_tests validation OMP_NUM_THREADS=1 test_validation.cpp)
+
+# The transom validation runs Fn_T = 2 and 2.5 side by side for about 25 minutes on 2 cores: longer
+# than the suite's budget, so it is built only on request (-DSPH_LONG_VALIDATION=ON) and labelled
+# validation_long; scripts/run_long_validation.sh builds and runs it.
+option(SPH_LONG_VALIDATION "Build the long transom validation test" OFF)
+if(SPH_LONG_VALIDATION)
+  sph_test(transom_validation_tests validation_long OMP_NUM_THREADS=1 test_transom_validation.cpp)
+endif()
 
 add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:sph_omp>)
 set_tests_properties(cli_errors PROPERTIES LABELS smoke)
