@@ -140,6 +140,7 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
     std::ofstream(dir_ / "metrics.csv") << csv.str();
 
     summary << std::setprecision(3) << "transom Fn_T = " << p_.froude << ", T/dx = " << p_.resolution
+            << ", effective Reynolds number 0.8 (T/h)/alpha = " << 0.8 * (T / h_) / sim.settings().alpha
             << ", window " << layout_.windowStart << "-" << layout_.endTime << " s (" << r.windowSamples
             << " samples):\n"
             << "  first crest a1/T = " << c.a1 / T << " at xi = " << c.xi1 / layout_.lambda0
