@@ -61,6 +61,8 @@ struct CaseSetup {
     std::vector<io::ExtraField> extraFields;
     std::vector<std::unique_ptr<Probe>> probes;
     std::vector<std::string> notes; // case-specific lines for the configuration and summary
+    // Case-specific options that reproduce the run, written to config.toml as key = value.
+    std::vector<std::pair<std::string, double>> configKeys;
 };
 
 struct CaseInfo {

@@ -93,6 +93,7 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "eps = " << s.eps << "\n";
     out << "filter-interval = " << s.filterInterval << "\n";
     out << "viscosity = \"" << toString(s.viscosity) << "\"\n";
+    for (const auto& [key, value] : setup.configKeys) out << key << " = " << value << "\n";
     out << std::setprecision(6) << "# derived: dx = " << s.dx << " m, h = " << s.h()
         << " m (h/dx = " << s.hOverDx << "), rho0 = " << s.eos.rho0 << " kg/m^3, gamma = " << s.eos.gamma
         << ", c0 / reference speed = " << s.eos.c0 / setup.referenceSpeed << ", gravity ramp "

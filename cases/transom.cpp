@@ -15,6 +15,7 @@ namespace sph::cases {
 namespace {
 
 constexpr double kPaperParticles = 480000.0; // the paper's particle count (its section 6)
+const char* const kGenericName = "transom";  // the one transom case that takes --froude
 
 double rampDistance(double U, double tRamp, double t) {
     if (t >= tRamp) return U * (t - 0.5 * tRamp);
@@ -119,6 +120,8 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
                                          out[a] = static_cast<float>(xt - ps.r[a].x());
                                  }});
     setup.probes.push_back(std::make_unique<TransomProbe>(p, L, s.h()));
+    if (name == kGenericName) setup.configKeys.emplace_back("froude", p.froude);
+    setup.configKeys.emplace_back("draft", p.draft);
 
     std::ostringstream note;
     note << std::setprecision(4) << "Fn_T = " << p.froude << ", T = " << L.T << " m, U = " << L.U
@@ -141,7 +144,7 @@ CaseInfo transomInfo(const std::string& name, const std::string& description, do
                       return makeTransomSetup(p, o, name);
                   }};
     info.coarseResolution = 2.0;
-    info.takesFroude = name == "transom";
+    info.takesFroude = name == kGenericName;
     info.takesDraft = true;
     info.hasPaperResolution = true;
     return info;
@@ -150,7 +153,7 @@ CaseInfo transomInfo(const std::string& name, const std::string& description, do
 } // namespace
 
 CaseInfo transomCase() {
-    return transomInfo("transom",
+    return transomInfo(kGenericName,
                        "rectangular body of draft T towed at Fn_T = U/sqrt(gT) (--froude, default 2.5)", 2.5);
 }
 CaseInfo transomFn2Case() {

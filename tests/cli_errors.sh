@@ -39,6 +39,15 @@ if (cd "$tmp" && "$exe" --case dam_break --resolution 6 --end-time 0.002 --outpu
 else
     echo "FAIL: rerun from config.toml failed"; fail=1
 fi
+# The transom's own options are part of its config.toml too.
+if (cd "$tmp" && "$exe" --case transom --froude 3 --draft 0.5 --resolution 2 --end-time 0.001 --output tr1 >/dev/null &&
+    "$exe" --config tr1/config.toml --output tr2 >/dev/null) &&
+    grep -q "^froude = 3$" "$tmp/tr2/config.toml" && grep -q "^draft = 0.5$" "$tmp/tr2/config.toml"; then
+    echo "ok: transom --froude/--draft rerun from config.toml"
+else
+    echo "FAIL: transom config.toml lost --froude or --draft"; fail=1
+fi
+expect_error "froude" --case transom_fn2 --froude 3
 "$exe" --help | grep -q -- "--resolution" || { echo "FAIL: --help lacks --resolution"; fail=1; }
 "$exe" --list-cases | grep -q "dam_break" || { echo "FAIL: --list-cases lacks dam_break"; fail=1; }
 exit $fail
