@@ -7,9 +7,13 @@ for f in profile.csv eta_xt.dat metrics.csv; do
     [ -f "$dir/$f" ] || { echo "plot_transom: $dir/$f not found (run a transom case first)" >&2; exit 1; }
 done
 command -v gnuplot >/dev/null || { echo "plot_transom: gnuplot not installed (apt-get install gnuplot-nox)" >&2; exit 1; }
-fn=$(awk -F, '$1=="froude"{print $2}' "$dir/metrics.csv")
-res=$(awk -F, '$1=="resolution_T_over_dx"{print $2}' "$dir/metrics.csv")
-gnuplot <<GP
+metric() { awk -F, -v k="$1" '$1==k {print $2}' "$dir/metrics.csv"; }
+fn=$(metric froude)
+res=$(metric resolution_T_over_dx)
+if [ "$(metric window_samples)" = "0" ]; then
+    echo "plot_transom: the run ended before the averaging window opened: no profile.png"
+else
+    gnuplot <<GP
 set termoption noenhanced
 set terminal pngcairo size 1100,700
 set datafile separator ','
@@ -17,22 +21,23 @@ set output '$dir/profile.png'
 set multiplot layout 2,1 title 'Transom wake, Fn_T = $fn, T/dx = $res: time statistics over the steady window'
 set grid
 set ylabel 'mean eta / T'
-set xlabel ''
 plot '$dir/profile.csv' using 3:4 with linespoints pt 7 ps 0.4 title 'mean elevation'
 set ylabel 'RMS eta / T'
 set xlabel 'xi / lambda0 (distance behind the transom)'
 plot '$dir/profile.csv' using 3:5 with linespoints pt 7 ps 0.4 lc 2 title 'RMS of eta - mean'
 unset multiplot
-set datafile separator whitespace
+GP
+fi
+gnuplot 2>/dev/null <<GP
+set termoption noenhanced
+set terminal pngcairo size 1100,700
 set output '$dir/eta_xt.png'
-unset multiplot
-set title 'eta(xi, t) / T behind the transom, Fn_T = $fn'
+set title 'eta(xi, t) / T behind the transom, Fn_T = $fn, T/dx = $res'
 set xlabel 'xi / lambda0'
 set ylabel 't U / T'
 set cblabel 'eta / T'
 set palette defined (-2 'blue', 0 'white', 2 'red')
 set cbrange [-1.5:1.5]
-unset grid
 plot '$dir/eta_xt.dat' nonuniform matrix with image notitle
 GP
-echo "plot_transom: wrote $dir/profile.png and $dir/eta_xt.png"
+echo "plot_transom: wrote the plots into $dir"
