@@ -30,21 +30,23 @@ std::vector<Real> surfaceElevation(const std::vector<Vec>& fluid, const std::vec
     for (size_t k = 0; k < near.size(); ++k) sorted[k] = near[grid.permutation()[k]];
 
     const Real r2 = rule.radius * rule.radius;
-    // A particle's bins are found by binary search in the stations sorted by x.
     std::vector<size_t> order(xs.size());
     for (size_t k = 0; k < order.size(); ++k) order[k] = k;
     std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return xs[a] < xs[b]; });
+    // Calls f(s) for each station s whose bin holds x (binary search in the stations sorted by x).
+    auto forEachBinOf = [&](Real x, auto&& f) {
+        auto it = std::lower_bound(order.begin(), order.end(), x - rule.halfWidth,
+                                   [&](size_t s, Real v) { return xs[s] < v; });
+        for (; it != order.end() && xs[*it] <= x + rule.halfWidth; ++it)
+            if (x >= xs[*it] - rule.halfWidth && x < xs[*it] + rule.halfWidth) f(*it);
+    };
     for (size_t k = 0; k < sorted.size(); ++k) {
         const Vec& p = sorted[k];
         if (p.y() < rule.yMin) continue;
-        // Skip particles that cannot raise any bin they fall in.
-        auto first = std::lower_bound(order.begin(), order.end(), p.x() - rule.halfWidth,
-                                      [&](size_t s, Real x) { return xs[s] < x; });
+        const Real top = p.y() + 0.5 * rule.dx;
+        // Skip particles that cannot raise any bin they fall in (a NaN bin can always be raised).
         bool useful = false;
-        for (auto it = first; it != order.end() && xs[*it] <= p.x() + rule.halfWidth; ++it)
-            if (p.x() >= xs[*it] - rule.halfWidth && p.x() < xs[*it] + rule.halfWidth &&
-                !(eta[*it] >= p.y() + 0.5 * rule.dx))
-                useful = true;
+        forEachBinOf(p.x(), [&](size_t s) { useful = useful || !(eta[s] >= top); });
         if (!useful) continue;
         int below = 0;
         grid.forEachNeighborRange(grid.cellOf(static_cast<int>(k)), [&](int begin, int end) {
@@ -52,10 +54,9 @@ std::vector<Real> surfaceElevation(const std::vector<Vec>& fluid, const std::vec
                 if (sorted[b].y() < p.y() && (sorted[b] - p).squaredNorm() < r2) ++below;
         });
         if (below < rule.minBelow) continue;
-        for (auto it = first; it != order.end() && xs[*it] <= p.x() + rule.halfWidth; ++it)
-            if (p.x() >= xs[*it] - rule.halfWidth && p.x() < xs[*it] + rule.halfWidth)
-                eta[*it] =
-                    std::isnan(eta[*it]) ? p.y() + 0.5 * rule.dx : std::max(eta[*it], p.y() + 0.5 * rule.dx);
+        forEachBinOf(p.x(), [&](size_t s) {
+            if (!(eta[s] >= top)) eta[s] = top;
+        });
     }
     return eta;
 }

@@ -1,7 +1,6 @@
 // Sampling the free surface behind the transom and the statistics over the steady window.
 #include "cases/transom_probe.hpp"
 
-#include "cases/free_surface.hpp"
 #include "solver/simulation.hpp"
 
 #include <cmath>
@@ -12,6 +11,13 @@ namespace sph::cases {
 
 TransomProbe::TransomProbe(const TransomParams& p, const TransomLayout& layout, double h)
     : p_(p), layout_(layout), h_(h) {
+    stationRule_.halfWidth = 0.5 * p.stationSpacing * layout.T;
+    stationRule_.radius = 2.0 * h;
+    stationRule_.dx = layout.dx;
+    stationRule_.yMin = -3.0 * layout.T;
+    faceRule_ = stationRule_;
+    faceRule_.halfWidth = 1.5 * layout.dx; // the strip 3 dx wide behind the face
+    faceRule_.yMin = -layout.T;            // above the transom's bottom edge
     const double spacing = p.stationSpacing * layout.T;
     const int n = static_cast<int>(std::floor(p.wakeLengths * layout.lambda0 / spacing + 1e-9)) + 1;
     for (int k = 0; k < n; ++k) xi_.push_back(k * spacing);
@@ -33,12 +39,7 @@ void TransomProbe::open(const std::filesystem::path& dir) {
 }
 
 double TransomProbe::wettedHeight(const std::vector<Vec>& fluid, double xt) const {
-    SurfaceRule rule;
-    rule.halfWidth = 1.5 * layout_.dx;
-    rule.radius = 2.0 * h_;
-    rule.dx = layout_.dx;
-    rule.yMin = -layout_.T;
-    const double top = surfaceElevation(fluid, {xt - rule.halfWidth}, rule)[0];
+    const double top = surfaceElevation(fluid, {xt - faceRule_.halfWidth}, faceRule_)[0];
     return std::isnan(top) ? 0.0 : std::max(0.0, top + layout_.T);
 }
 
@@ -57,14 +58,9 @@ void TransomProbe::sample(const Simulation& sim) {
         if (insideTransomBody(p_, layout_.T, ps.r[a].x() - xt, ps.r[a].y(), 0.5 * layout_.dx)) ++inBody;
     }
     results_.maxFluidInBody = std::max(results_.maxFluidInBody, inBody);
-    SurfaceRule rule;
-    rule.halfWidth = 0.5 * p_.stationSpacing * layout_.T;
-    rule.radius = 2.0 * h_;
-    rule.dx = layout_.dx;
-    rule.yMin = -3.0 * layout_.T;
     std::vector<double> xs(xi_.size());
     for (size_t k = 0; k < xi_.size(); ++k) xs[k] = xt - xi_[k];
-    const std::vector<double> eta = surfaceElevation(fluid, xs, rule);
+    const std::vector<double> eta = surfaceElevation(fluid, xs, stationRule_);
     const double wetted = wettedHeight(fluid, xt);
 
     std::vector<double> row{t, xt, wetted, static_cast<double>(inBody)};

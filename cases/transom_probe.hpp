@@ -2,6 +2,7 @@
 #pragma once
 
 #include "cases/case.hpp"
+#include "cases/free_surface.hpp"
 #include "cases/transom.hpp"
 #include "cases/wake_metrics.hpp"
 #include "io/csv_writer.hpp"
@@ -45,6 +46,8 @@ class TransomProbe : public Probe {
     TransomLayout layout_;
     double h_;
     std::vector<double> xi_;
+    SurfaceRule stationRule_; // column bins one station wide, from 3 T below still water
+    SurfaceRule faceRule_;    // the strip behind the transom face
     std::filesystem::path dir_;
     std::unique_ptr<io::CsvWriter> csv_;
     std::ofstream matrix_;
