@@ -37,12 +37,15 @@ double resolvedResolution(const RunOverrides& o, double defaultResolution) {
 void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     SolverSettings& s = setup.settings;
     s.alpha = checked(o.alpha, "--alpha", 0.0, 10.0, s.alpha);
+    s.boundaryViscosity =
+        checked(o.boundaryViscosity, "--boundary-viscosity", 0.0, 10.0, s.boundaryViscosity);
     s.cfl = checked(o.cfl, "--cfl", 1e-4, 10.0, s.cfl);
     s.eps = checked(o.eps, "--eps", 0.0, 1.0, s.eps);
     if (o.c0 && o.c0Factor) throw std::invalid_argument("--c0 and --c0-factor exclude each other");
     if (o.c0Factor) s.eos.c0 = checked(o.c0Factor, "--c0-factor", 0.1, 1000.0, 0.0) * setup.referenceSpeed;
     s.eos.c0 = checked(o.c0, "--c0", 1e-3, 1e6, s.eos.c0);
     if (o.viscosity) s.viscosity = *o.viscosity;
+    if (o.boundary) s.boundary = *o.boundary;
     if (o.filterInterval) {
         if (*o.filterInterval < 0) throw std::invalid_argument("--filter-interval must be >= 0 steps");
         s.filterInterval = *o.filterInterval;

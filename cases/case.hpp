@@ -22,16 +22,18 @@ namespace sph::cases {
 
 // The run options the user may override; an empty value keeps the case's default.
 struct RunOverrides {
-    std::optional<double> resolution;     // particles across the case's reference length [-]
-    std::optional<double> endTime;        // [s]
-    std::optional<double> outputInterval; // [s]
-    std::optional<double> alpha;          // [-]
-    std::optional<double> c0;             // [m/s]
-    std::optional<double> c0Factor;       // c0 / reference speed [-]
-    std::optional<double> cfl;            // [-]
-    std::optional<double> eps;            // [-]
-    std::optional<int> filterInterval;    // [steps]
+    std::optional<double> resolution;        // particles across the case's reference length [-]
+    std::optional<double> endTime;           // [s]
+    std::optional<double> outputInterval;    // [s]
+    std::optional<double> alpha;             // [-]
+    std::optional<double> boundaryViscosity; // factor on alpha against walls and bodies [-]
+    std::optional<double> c0;                // [m/s]
+    std::optional<double> c0Factor;          // c0 / reference speed [-]
+    std::optional<double> cfl;               // [-]
+    std::optional<double> eps;               // [-]
+    std::optional<int> filterInterval;       // [steps]
     std::optional<ViscosityModel> viscosity;
+    std::optional<BoundaryModel> boundary;
     bool paperResolution = false; // --resolution paper (cases that have one)
     std::optional<double> froude; // transom: Fn_T [-]
     std::optional<double> draft;  // transom: T [m]

@@ -50,6 +50,9 @@ int main(int argc, char** argv) {
     app.add_option("--output-interval", o.outputInterval,
                    "Simulated time between frames [s]; default: the case's");
     app.add_option("--alpha", o.alpha, "Artificial viscosity coefficient alpha [-]; default: the case's");
+    app.add_option("--boundary-viscosity", o.boundaryViscosity,
+                   "Factor on alpha between fluid and wall/body particles [-], 0 = free-slip walls; "
+                   "default: the case's");
     auto* c0 =
         app.add_option("--c0", o.c0, "Reference sound speed c0 [m/s]; default: c0-factor x reference speed");
     auto* c0f = app.add_option("--c0-factor", o.c0Factor, "c0 / the case's reference speed [-]; default 10");
@@ -61,6 +64,13 @@ int main(int argc, char** argv) {
     app.add_option("--viscosity", o.viscosity,
                    "Viscosity model: artificial (Monaghan) or none; default artificial")
         ->transform(CLI::CheckedTransformer(viscosityNames, CLI::ignore_case));
+    const std::map<std::string, sph::BoundaryModel> boundaryNames{
+        {"dynamic", sph::BoundaryModel::Dynamic},
+        {"extrapolated", sph::BoundaryModel::PressureExtrapolation}};
+    app.add_option("--boundary", o.boundary,
+                   "Wall/body pressure: dynamic (density by continuity, floored at rho0, as in the paper) or "
+                   "extrapolated (from the fluid, Adami et al. 2012); default: the case's")
+        ->transform(CLI::CheckedTransformer(boundaryNames, CLI::ignore_case));
     app.add_option("--filter-interval", o.filterInterval,
                    "MLS density filter every N steps, 0 = off; default 30");
     try {

@@ -88,17 +88,19 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "end-time = " << setup.endTime << "\n";
     out << "output-interval = " << setup.outputInterval << "\n";
     out << "alpha = " << s.alpha << "\n";
+    out << "boundary-viscosity = " << s.boundaryViscosity << "\n";
     out << "c0 = " << s.eos.c0 << "\n";
     out << "cfl = " << s.cfl << "\n";
     out << "eps = " << s.eps << "\n";
     out << "filter-interval = " << s.filterInterval << "\n";
     out << "viscosity = \"" << toString(s.viscosity) << "\"\n";
+    out << "boundary = \"" << toString(s.boundary) << "\"\n";
     for (const auto& [key, value] : setup.configKeys) out << key << " = " << value << "\n";
     out << std::setprecision(6) << "# derived: dx = " << s.dx << " m, h = " << s.h()
         << " m (h/dx = " << s.hOverDx << "), rho0 = " << s.eos.rho0 << " kg/m^3, gamma = " << s.eos.gamma
         << ", c0 / reference speed = " << s.eos.c0 / setup.referenceSpeed << ", gravity ramp "
-        << s.gravityRampTime << " s, boundary density floor rho0: " << (s.boundaryDensityFloor ? "on" : "off")
-        << "\n";
+        << s.gravityRampTime
+        << " s, dynamic-boundary density floor rho0: " << (s.boundaryDensityFloor ? "on" : "off") << "\n";
     out << "# particles = " << setup.particles.size() << ", threads = " << omp_get_max_threads() << "\n";
     for (const std::string& note : setup.notes) out << "# " << note << "\n";
     return out.str();

@@ -12,6 +12,12 @@ namespace sph {
 // same predictor-corrector as the fluid.
 struct PrescribedMotion {
     std::function<Vec(Real)> velocity;
+
+    // d velocity / dt by a central difference over +-1 microsecond [m/s^2].
+    Vec acceleration(Real t) const {
+        constexpr Real d = 1e-6;
+        return (velocity(t + d) - velocity(t - d)) / (2.0 * d);
+    }
 };
 
 // A smooth start to a constant velocity U: U (1 - cos(pi t / tRamp)) / 2 for t < tRamp, then U.

@@ -9,7 +9,8 @@ namespace sph {
 struct RateParams {
     Real h = 0.0;              // smoothing length [m]
     Real eta2 = 0.0;           // 0.01 h^2 [m^2], regularises mu_ab
-    Real alpha = 0.0;          // artificial viscosity coefficient [-]
+    Real alpha = 0.0;          // artificial viscosity coefficient between fluid particles [-]
+    Real alphaBoundary = 0.0;  // the same against wall and body particles [-]
     Real eps = 0.0;            // XSPH coefficient [-]
     Vec gravity = Vec::Zero(); // body force at this time [m/s^2]
 };

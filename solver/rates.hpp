@@ -11,6 +11,7 @@ namespace sph {
 
 // A compile-time list of physics terms, each with a static accumulate(inputs, pair, accumulator).
 template <class... Terms> struct TermList {
+    static constexpr bool empty = sizeof...(Terms) == 0;
     static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& acc) {
         (Terms::accumulate(in, q, acc), ...);
     }
@@ -72,7 +73,9 @@ void computeRates(ParticleSet& ps, const neighbors::CellGrid& grid, const Kernel
             ps.drdt[a] = ps.v[a] + prm.eps * acc.xsph;
             ps.muMax[a] = acc.muMax;
         } else {
-            const RateAccumulator acc = sumOverNeighbors<Kernel, BoundaryTerms>(in, grid, kernel, a);
+            RateAccumulator acc;
+            if constexpr (!BoundaryTerms::empty)
+                acc = sumOverNeighbors<Kernel, BoundaryTerms>(in, grid, kernel, a);
             ps.drhodt[a] = acc.drho;
             ps.dvdt[a] = Vec::Zero();
             ps.drdt[a] = ps.v[a];

@@ -11,23 +11,32 @@ namespace sph {
 
 enum class ViscosityModel { Artificial, None };
 
+// How wall and body particles get their pressure.
+enum class BoundaryModel {
+    Dynamic,               // dynamic boundary (Crespo et al. 2007): continuity, density floored (paper)
+    PressureExtrapolation, // from the neighbouring fluid (Adami et al. 2012): holds suction, no floor
+};
+
 struct SolverSettings {
     TaitEos eos;        // rho0 [kg/m^3], c0 [m/s], gamma [-]
     Real dx = 0.01;     // initial particle spacing [m]
     Real hOverDx = 1.3; // smoothing length / spacing [-]
     ViscosityModel viscosity = ViscosityModel::Artificial;
-    Real alpha = 0.01;                // artificial viscosity coefficient [-]
-    Real eps = 0.5;                   // XSPH coefficient [-]; 0 switches the XSPH pass off
-    Real cfl = 0.2;                   // Courant number of the Monaghan & Kos time step [-]
-    int filterInterval = 30;          // MLS density filter every N steps; 0 = off
-    Vec gravity = Vec(0.0, -9.81);    // [m/s^2]
-    Real gravityRampTime = 0.0;       // gravity ramps in as (1 - cos(pi t / T)) / 2 over T [s]; 0 = at once
-    bool boundaryDensityFloor = true; // boundary particles keep rho >= rho0 (a wall does not pull)
+    Real alpha = 0.01;             // artificial viscosity coefficient [-]
+    Real boundaryViscosity = 1.0;  // factor on alpha against wall/body particles [-]; 0 = free slip
+    Real eps = 0.5;                // XSPH coefficient [-]; 0 switches the XSPH pass off
+    Real cfl = 0.2;                // Courant number of the Monaghan & Kos time step [-]
+    int filterInterval = 30;       // MLS density filter every N steps; 0 = off
+    Vec gravity = Vec(0.0, -9.81); // [m/s^2]
+    Real gravityRampTime = 0.0;    // gravity ramps in as (1 - cos(pi t / T)) / 2 over T [s]; 0 = at once
+    BoundaryModel boundary = BoundaryModel::Dynamic;
+    bool boundaryDensityFloor = true;                // dynamic boundary: rho >= rho0 (a wall does not pull)
     neighbors::Box domain{Vec::Zero(), Vec::Ones()}; // box of the neighbour grid [m]
 
     Real h() const { return hOverDx * dx; }
 };
 
 std::string toString(ViscosityModel v);
+std::string toString(BoundaryModel b);
 
 } // namespace sph

@@ -3,6 +3,7 @@
 
 #include "solver/mls_filter.hpp"
 #include "solver/time_step.hpp"
+#include "solver/wall_pressure.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,6 +23,7 @@ Simulation::Simulation(ParticleSet particles, const SolverSettings& settings,
     params_.h = settings.h();
     params_.eta2 = 0.01 * params_.h * params_.h;
     params_.alpha = settings.alpha;
+    params_.alphaBoundary = settings.alpha * settings.boundaryViscosity;
     params_.eps = settings.eps;
     rebuildGrid(false);
     updateDerived(0.0);
@@ -56,6 +58,9 @@ void Simulation::updateDerived(Real t) {
 
 void Simulation::evaluateRates(Real t) {
     params_.gravity = gravityAt(t);
+    if (settings_.boundary == BoundaryModel::PressureExtrapolation)
+        extrapolateWallPressure(ps_, grid_, kernel_, settings_.eos, params_.gravity,
+                                motion_ ? motion_->acceleration(t) : Vec::Zero());
     rates_(ps_, grid_, kernel_, params_);
 }
 
@@ -67,7 +72,8 @@ void Simulation::saveStepStart() {
 
 void Simulation::advance(Real dt) {
     const int n = ps_.size();
-    const Real rhoFloor = settings_.boundaryDensityFloor ? settings_.eos.rho0 : 0.0;
+    const bool floored = settings_.boundary == BoundaryModel::Dynamic && settings_.boundaryDensityFloor;
+    const Real rhoFloor = floored ? settings_.eos.rho0 : 0.0;
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a) {
         ps_.r[a] = ps_.rStart[a] + dt * ps_.drdt[a];

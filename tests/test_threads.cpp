@@ -11,9 +11,10 @@ using namespace sph;
 
 namespace {
 
-ParticleSet runDamBreak(int threads, int steps) {
+ParticleSet runDamBreak(int threads, int steps, BoundaryModel boundary) {
     omp_set_num_threads(threads);
     cases::RunOverrides o;
+    o.boundary = boundary;
     o.resolution = 12;
     o.filterInterval = 5; // the MLS filter runs too
     cases::CaseSetup setup = cases::findCase("dam_break")->make(o);
@@ -24,9 +25,11 @@ ParticleSet runDamBreak(int threads, int steps) {
 
 } // namespace
 
-TEST(Threads, OneAndTwoThreadsGiveBitwiseIdenticalParticles) {
-    const ParticleSet one = runDamBreak(1, 120);
-    const ParticleSet two = runDamBreak(2, 120);
+class Threads : public ::testing::TestWithParam<BoundaryModel> {};
+
+TEST_P(Threads, OneAndTwoThreadsGiveBitwiseIdenticalParticles) {
+    const ParticleSet one = runDamBreak(1, 120, GetParam());
+    const ParticleSet two = runDamBreak(2, 120, GetParam());
     omp_set_num_threads(2);
     ASSERT_EQ(one.size(), two.size());
     ASSERT_EQ(one.id, two.id); // same order after the same reorders
@@ -38,3 +41,7 @@ TEST(Threads, OneAndTwoThreadsGiveBitwiseIdenticalParticles) {
     for (const Vec& v : one.v) maxSpeed = std::max(maxSpeed, v.norm());
     EXPECT_GT(maxSpeed, 0.01);
 }
+
+INSTANTIATE_TEST_SUITE_P(BothBoundaries, Threads,
+                         ::testing::Values(BoundaryModel::Dynamic, BoundaryModel::PressureExtrapolation),
+                         [](const auto& param) { return toString(param.param); });

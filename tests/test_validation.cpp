@@ -34,10 +34,10 @@ std::vector<std::vector<double>> readCsv(const fs::path& path) {
     return rows;
 }
 
-fs::path runDefault(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("sph_omp_validation_" + name);
+fs::path runDefault(const std::string& name, const cases::RunOverrides& o = {}, const std::string& tag = "") {
+    const fs::path dir = fs::temp_directory_path() / ("sph_omp_validation_" + name + tag);
     fs::remove_all(dir);
-    cases::CaseSetup setup = cases::findCase(name)->make({});
+    cases::CaseSetup setup = cases::findCase(name)->make(o);
     cases::runCase(setup, dir, std::cout);
     return dir;
 }
@@ -47,8 +47,14 @@ fs::path runDefault(const std::string& name) {
 // VALIDATION.md section 1: p = rho0 g (H - y) at rest. Tolerances (proposed there): pressure within 3%
 // of rho0 g H in the interior (two smoothing lengths from the walls, away from the boundary
 // particles' gap), kinetic energy decaying and small: max |v| below 1% of sqrt(g H) at the end.
-TEST(Validation, HydrostaticTankSettlesToHydrostaticPressure) {
-    const fs::path dir = runDefault("hydrostatic_tank");
+// Run with both boundary models: the dynamic boundary of the paper, and the wall pressure extrapolated
+// from the fluid (Adami et al. 2012) that the transom uses.
+class HydrostaticTank : public ::testing::TestWithParam<BoundaryModel> {};
+
+TEST_P(HydrostaticTank, SettlesToHydrostaticPressure) {
+    cases::RunOverrides o;
+    o.boundary = GetParam();
+    const fs::path dir = runDefault("hydrostatic_tank", o, "_" + toString(GetParam()));
     const auto profile = readCsv(dir / "pressure_profile.csv");
     cases::HydrostaticTankParams p;
     double maxError = 0.0, sum2 = 0.0;
@@ -65,7 +71,8 @@ TEST(Validation, HydrostaticTankSettlesToHydrostaticPressure) {
     for (const auto& row : diag) peakEnergy = std::max(peakEnergy, row[3]);
     const double finalEnergy = diag.back()[3];
     const double finalSpeed = diag.back()[5] / std::sqrt(9.81 * p.depth);
-    std::cout << "hydrostatic: " << n << " interior particles, max |p - p_exact| / (rho0 g H) = " << maxError
+    std::cout << "hydrostatic (" << toString(GetParam()) << " boundary): " << n
+              << " interior particles, max |p - p_exact| / (rho0 g H) = " << maxError
               << ", RMS = " << std::sqrt(sum2 / n) << "; kinetic energy peak " << peakEnergy << " J/m, final "
               << finalEnergy << " J/m; final max |v| / sqrt(gH) = " << finalSpeed << "\n";
     EXPECT_GT(n, 1000);
@@ -73,6 +80,10 @@ TEST(Validation, HydrostaticTankSettlesToHydrostaticPressure) {
     EXPECT_LT(finalEnergy, peakEnergy);
     EXPECT_LT(finalSpeed, 0.01);
 }
+
+INSTANTIATE_TEST_SUITE_P(Validation, HydrostaticTank,
+                         ::testing::Values(BoundaryModel::Dynamic, BoundaryModel::PressureExtrapolation),
+                         [](const auto& param) { return toString(param.param); });
 
 // VALIDATION.md section 2. Tolerance: two established SPH codes with artificial viscosity show an RMS
 // relative front error of 5-14% on this case (they run ahead of the experiment), and digitisations

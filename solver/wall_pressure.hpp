@@ -1,0 +1,21 @@
+// Wall and body pressure extrapolated from the fluid (Adami, Hu & Adams 2012, J. Comput. Phys. 231).
+#pragma once
+
+#include "neighbors/cell_grid.hpp"
+#include "solver/equation_of_state.hpp"
+#include "solver/kernel.hpp"
+#include "solver/particles.hpp"
+
+namespace sph {
+
+// For every wall or body particle w with fluid neighbours f:
+//   p_w = [ sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf ] / sum_f W_wf,   r_wf = r_w - r_f,
+// a_w the particle's acceleration (zero for walls, bodyAcceleration for bodies), bounded below by -B/2;
+// then rho_w from the inverse equation of state, c_w and P_w / rho_w^2. Unlike the dynamic boundary,
+// the wall's pressure follows the fluid's, suction included: a wall neither pushes nor pulls a fluid at
+// uniform pressure. A boundary particle without fluid neighbours takes p = 0 and rho = rho0.
+void extrapolateWallPressure(ParticleSet& ps, const neighbors::CellGrid& grid,
+                             const CubicSplineKernel& kernel, const TaitEos& eos, const Vec& gravity,
+                             const Vec& bodyAcceleration);
+
+} // namespace sph
