@@ -68,7 +68,8 @@ int main(int argc, char** argv) {
         {"dynamic", sph::BoundaryModel::Dynamic},
         {"extrapolated", sph::BoundaryModel::PressureExtrapolation}};
     app.add_option("--boundary", o.boundary,
-                   "Wall/body pressure: dynamic (density by continuity, floored at rho0, as in the paper) or "
+                   "Wall/body pressure: dynamic (the paper's dynamic boundary particles: density by "
+                   "continuity, kept >= rho0) or "
                    "extrapolated (from the fluid, Adami et al. 2012); default: the case's")
         ->transform(CLI::CheckedTransformer(boundaryNames, CLI::ignore_case));
     app.add_option("--filter-interval", o.filterInterval,
