@@ -72,6 +72,8 @@ int main(int argc, char** argv) {
                    "continuity, kept >= rho0) or "
                    "extrapolated (from the fluid, Adami et al. 2012); default: the case's")
         ->transform(CLI::CheckedTransformer(boundaryNames, CLI::ignore_case));
+    app.add_option("--density-band", o.densityBand,
+                   "Health monitor: stop when a fluid density leaves rho0 (1 +- band) [-]; default 0.3");
     app.add_option("--filter-interval", o.filterInterval,
                    "MLS density filter every N steps, 0 = off; default 30");
     try {

@@ -5,6 +5,8 @@
 #include "io/csv_writer.hpp"
 #include "io/vtu_writer.hpp"
 #include "solver/diagnostics.hpp"
+#include "solver/equation_of_state.hpp"
+#include "solver/health.hpp"
 #include "solver/simulation.hpp"
 
 #include <omp.h>
@@ -62,18 +64,26 @@ class Progress {
     double nextFraction_ = 0.0;
 };
 
-void checkStable(const Simulation& sim, const Diagnostics& d) {
-    std::ostringstream where;
-    where << " at t = " << sim.time() << " s, step " << sim.stepCount();
-    if (sim.stepCount() > 0 && (!std::isfinite(sim.lastDt()) || !(sim.lastDt() > 0.0)))
-        throw std::runtime_error("run went unstable: time step is " + std::to_string(sim.lastDt()) +
-                                 where.str());
-    if (!std::isfinite(d.kineticEnergy) || !std::isfinite(d.maxDensityDeviation))
-        throw std::runtime_error("run went unstable: NaN or Inf in the fluid state" + where.str());
-    if (d.maxDensityDeviation > 0.3)
-        throw std::runtime_error("run went unstable: density deviation " +
-                                 std::to_string(d.maxDensityDeviation) + " exceeds 30%" + where.str() +
-                                 " (c0 too low or CFL too large?)");
+// Stops the run on a failed health check: the last good state (the start of the failing step) goes into
+// the series as its last frame, the failing state into failure_step<N>.vtu beside it.
+[[noreturn]] void stopUnhealthy(const Simulation& sim, const HealthReport& h, io::FrameSeries& frames,
+                                const std::filesystem::path& outputDir) {
+    const ParticleSet& ps = sim.particles();
+    ParticleSet good = ps;
+    good.r = ps.rStart;
+    good.v = ps.vStart;
+    good.rho = ps.rhoStart;
+    applyEquationOfState(sim.settings().eos, good);
+    const double tGood = sim.time() - sim.lastDt();
+    frames.write(good, tGood);
+    const std::string failure = "failure_step" + std::to_string(sim.stepCount()) + ".vtu";
+    io::writeVtu(outputDir / failure, ps, io::defaultOutputFields(), {}, sim.time()); // every field
+    const Diagnostics d = computeDiagnostics(good, sim.settings().eos.rho0);
+    std::ostringstream msg;
+    msg << std::setprecision(6) << "run went unstable at t = " << sim.time() << " s, step " << sim.stepCount()
+        << ": " << describe(h, sim.settings(), d.maxSpeed) << "; last good state (t = " << tGood
+        << " s) is the series' last frame, the failing one " << failure;
+    throw std::runtime_error(msg.str());
 }
 
 } // namespace
@@ -95,6 +105,7 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "filter-interval = " << s.filterInterval << "\n";
     out << "viscosity = \"" << toString(s.viscosity) << "\"\n";
     out << "boundary = \"" << toString(s.boundary) << "\"\n";
+    out << "density-band = " << s.densityBand << "\n";
     for (const auto& [key, value] : setup.configKeys) out << key << " = " << value << "\n";
     out << std::setprecision(6) << "# derived: dx = " << s.dx << " m, h = " << s.h()
         << " m (h/dx = " << s.hOverDx << "), rho0 = " << s.eos.rho0 << " kg/m^3, gamma = " << s.eos.gamma
@@ -126,7 +137,6 @@ RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std
     const auto start = Clock::now();
     auto writeOutput = [&] {
         const Diagnostics d = computeDiagnostics(sim.particles(), setup.settings.eos.rho0);
-        checkStable(sim, d);
         const auto t0 = Clock::now();
         frames.write(sim.particles(), sim.time());
         summary.outputSeconds += secondsSince(t0);
@@ -137,10 +147,12 @@ RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std
     Progress progress(log, setup.endTime);
     double nextOutput = setup.outputInterval;
     const double tolerance = 1e-9 * setup.endTime;
+    const double dtFloor = timeStepFloor(setup.settings);
     while (sim.time() < setup.endTime - tolerance) {
         sim.step();
-        if (!std::isfinite(sim.lastDt()) || !(sim.lastDt() > 0.0))
-            checkStable(sim, computeDiagnostics(sim.particles(), setup.settings.eos.rho0));
+        const HealthReport health = checkHealth(sim.particles(), setup.settings, sim.lastDt(), dtFloor);
+        if (!health.ok()) stopUnhealthy(sim, health, frames, outputDir);
+        summary.maxFluidOutside = std::max(summary.maxFluidOutside, health.fluidOutside);
         for (auto& probe : setup.probes) probe->sample(sim);
         const bool last = sim.time() >= setup.endTime - tolerance;
         if (sim.time() >= nextOutput - tolerance || last) {
@@ -161,8 +173,11 @@ RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std
         << std::setprecision(4) << summary.wallSeconds << " s wall (" << summary.outputSeconds
         << " s output), " << std::setprecision(3)
         << summary.particles * static_cast<double>(summary.steps) / summary.wallSeconds
-        << " particle-steps/s, " << summary.frames << " frames\n"
-        << lines.str() << "output: " << frames.pvdPath().string() << "\n";
+        << " particle-steps/s, " << summary.frames << " frames";
+    if (summary.maxFluidOutside > 0)
+        log << "; fluid particles outside the domain: up to " << summary.maxFluidOutside
+            << " (kept, in the edge cells of the grid)";
+    log << "\n" << lines.str() << "output: " << frames.pvdPath().string() << "\n";
     return summary;
 }
 

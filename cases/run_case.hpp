@@ -16,6 +16,7 @@ struct RunSummary {
     double simulatedTime = 0.0; // [s]
     double wallSeconds = 0.0;   // [s]
     double outputSeconds = 0.0; // wall time spent writing frames [s]
+    int maxFluidOutside = 0;    // most fluid particles outside the domain after a step
 };
 
 // The configuration of the run as TOML: the options that reproduce it (readable by --config), and
@@ -24,8 +25,10 @@ std::string effectiveConfig(const CaseSetup& setup);
 
 // Runs the case to its end time, writing into outputDir (created if needed): config.toml,
 // <case>.pvd with frames/, diagnostics.csv and the probes' files. Progress and the summary go to
-// `log`. Throws std::runtime_error with a one-line message if the run goes unstable; the frames and
-// rows written before stay valid.
+// `log`. The health monitor checks every step (solver/health.hpp); on a failure the run stops with a
+// std::runtime_error of one line (what, where, when, the likely cause), after adding the last good state
+// as the series' last frame and writing the failing state to failure_step<N>.vtu; the frames and rows
+// written before stay valid.
 RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std::ostream& log);
 
 } // namespace sph::cases

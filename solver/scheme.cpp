@@ -45,6 +45,8 @@ RatesFunction selectRatesFunction(const SolverSettings& s) {
     case ViscosityModel::Artificial:
         break;
     }
+    if (s.boundaryViscosity != 1.0)
+        return ratesFor<ArtificialViscosityScaledAtWalls>(withXsph, dynamicBoundary);
     return ratesFor<ArtificialViscosity>(withXsph, dynamicBoundary);
 }
 

@@ -53,6 +53,14 @@ else
     echo "FAIL: transom config.toml lost --froude, --draft, --boundary or --boundary-viscosity"; fail=1
 fi
 expect_error "froude" --case transom_fn2 --froude 3
+expect_error "density-band" --case dam_break --density-band 0
+# A run far above the CFL limit is stopped by the health monitor: exit 1, one line with the cause.
+err=$(cd "$tmp" && "$exe" --case dam_break --resolution 10 --cfl 3 --end-time 0.5 --output unstable 2>&1 >/dev/null); rc=$?
+if [ "$rc" -ne 1 ] || [ "$(printf '%s\n' "$err" | wc -l)" -ne 1 ] || ! printf '%s' "$err" | grep -q "CFL too large"; then
+    echo "FAIL: unstable run gave rc $rc and '$err'"; fail=1
+else
+    echo "ok: unstable run -> $err"
+fi
 "$exe" --help | grep -q -- "--resolution" || { echo "FAIL: --help lacks --resolution"; fail=1; }
 "$exe" --list-cases | grep -q "dam_break" || { echo "FAIL: --list-cases lacks dam_break"; fail=1; }
 exit $fail

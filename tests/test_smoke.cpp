@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
 using namespace sph;
 namespace fs = std::filesystem;
@@ -77,3 +78,50 @@ INSTANTIATE_TEST_SUITE_P(AllCases, CaseSmoke, ::testing::ValuesIn([] {
                              for (const auto& c : cases::registeredCases()) names.push_back(c.name);
                              return names;
                          }()));
+
+// A run far above the CFL limit is stopped by the health monitor with one line naming the cause; the
+// series written before stays readable, ends with the last good state, and the failing state is kept.
+TEST(UnstableRun, IsStoppedWithTheCauseAndLeavesAReadableSeries) {
+    cases::RunOverrides o;
+    o.resolution = 10;
+    o.cfl = 3.0;
+    o.endTime = 0.5;
+    cases::CaseSetup setup = cases::findCase("dam_break")->make(o);
+    const int particles = setup.particles.size();
+    const fs::path dir = fs::temp_directory_path() / "sph_omp_smoke_unstable";
+    fs::remove_all(dir);
+    std::ostringstream log;
+    std::string message;
+    try {
+        cases::runCase(setup, dir, log);
+    } catch (const std::runtime_error& e) {
+        message = e.what();
+    }
+    EXPECT_NE(message.find("run went unstable"), std::string::npos) << message;
+    EXPECT_NE(message.find("CFL too large"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+
+    vtkXMLDataElement* root = vtkXMLUtilities::ReadElementFromFile((dir / "dam_break.pvd").string().c_str());
+    ASSERT_NE(root, nullptr);
+    vtkXMLDataElement* collection = root->FindNestedElementWithName("Collection");
+    ASSERT_NE(collection, nullptr);
+    const int frames = collection->GetNumberOfNestedElements();
+    EXPECT_GE(frames, 2); // the initial frame and the last good state
+    for (int k = 0; k < frames; ++k) {
+        vtkNew<vtkXMLUnstructuredGridReader> reader;
+        reader->SetFileName((dir / collection->GetNestedElement(k)->GetAttribute("file")).string().c_str());
+        reader->Update();
+        EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), particles) << "frame " << k;
+    }
+    root->Delete();
+    int failureFrames = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        if (entry.path().filename().string().rfind("failure_step", 0) != 0) continue;
+        ++failureFrames;
+        vtkNew<vtkXMLUnstructuredGridReader> reader;
+        reader->SetFileName(entry.path().string().c_str());
+        reader->Update();
+        EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), particles);
+    }
+    EXPECT_EQ(failureFrames, 1);
+}
