@@ -16,6 +16,7 @@ sph_test(unit_tests unit OMP_WAIT_POLICY=PASSIVE
   test_wake_metrics.cpp test_wall_pressure.cpp test_health.cpp)
 sph_test(smoke_tests smoke OMP_WAIT_POLICY=PASSIVE test_smoke.cpp)
 sph_test(validation_tests validation OMP_NUM_THREADS=1 test_validation.cpp)
+sph_test(stability_tests stability OMP_NUM_THREADS=1 test_stability.cpp)
 
 # The transom validation runs Fn_T = 2 and 2.5 side by side for about 25 minutes on 2 cores: longer
 # than the suite's budget, so it is built only on request (-DSPH_LONG_VALIDATION=ON) and labelled

@@ -1,0 +1,188 @@
+// The stability suite (VALIDATION.md section 5), at coarse resolutions that fit the CTest suite: each
+// setting either runs stably or is stopped by the health monitor with its message, never NaNs in the
+// output. The figures are printed for the README's table.
+#include "cases/dam_break.hpp"
+#include "cases/hydrostatic_tank.hpp"
+#include "cases/registry.hpp"
+#include "cases/run_case.hpp"
+#include "cases/transom.hpp"
+#include "cases/transom_probe.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+using namespace sph;
+namespace fs = std::filesystem;
+
+namespace {
+
+// What a run did: stopped by the health monitor (with its message) or finished, and its figures.
+struct Outcome {
+    bool stopped = false;
+    std::string message;
+    double maxDensityDeviation = 0.0;
+    double finalKineticEnergy = 0.0;
+    double peakKineticEnergy = 0.0;
+    double finalMaxSpeed = 0.0;
+    fs::path dir;
+};
+
+Outcome run(cases::CaseSetup& setup, const std::string& tag) {
+    Outcome out;
+    out.dir = fs::temp_directory_path() / ("sph_omp_stability_" + tag);
+    fs::remove_all(out.dir);
+    std::ostringstream log;
+    try {
+        cases::runCase(setup, out.dir, log);
+    } catch (const std::runtime_error& e) {
+        out.stopped = true;
+        out.message = e.what();
+    }
+    std::ifstream diag(out.dir / "diagnostics.csv");
+    std::string line;
+    std::getline(diag, line);
+    while (std::getline(diag, line)) {
+        std::vector<double> row;
+        std::stringstream ss(line);
+        std::string cell;
+        while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
+        out.maxDensityDeviation = std::max(out.maxDensityDeviation, row[4]);
+        out.peakKineticEnergy = std::max(out.peakKineticEnergy, row[3]);
+        out.finalKineticEnergy = row[3];
+        out.finalMaxSpeed = row[5];
+    }
+    return out;
+}
+
+Outcome runDamBreak(const cases::RunOverrides& o, const std::string& tag) {
+    cases::CaseSetup setup = cases::findCase("dam_break")->make(o);
+    return run(setup, "dam_break_" + tag);
+}
+
+cases::FrontComparison front(const Outcome& r) {
+    std::vector<cases::FrontSample> series;
+    std::ifstream in(r.dir / "front.csv");
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+        std::stringstream ss(line);
+        std::string t, x;
+        std::getline(ss, t, ',');
+        std::getline(ss, x, ',');
+        series.push_back({std::stod(t), std::stod(x)});
+    }
+    return cases::compareWithMartinMoyce(series);
+}
+
+cases::RunOverrides coarseDamBreak() {
+    cases::RunOverrides o;
+    o.resolution = 20;
+    return o;
+}
+
+} // namespace
+
+// CFL 0.2 (the default, within the 0.2-0.3 of VALIDATION.md section 4) must run the whole dam break;
+// CFL 3, ten times the limit, must be detected with the cause named and exit through the monitor.
+TEST(Stability, CflBracket) {
+    cases::RunOverrides o = coarseDamBreak();
+    o.cfl = 0.2;
+    const Outcome stable = runDamBreak(o, "cfl0.2");
+    o.cfl = 3.0;
+    const Outcome unstable = runDamBreak(o, "cfl3");
+    std::cout << "CFL 0.2: " << (stable.stopped ? stable.message : "stable") << ", max |rho/rho0 - 1| "
+              << stable.maxDensityDeviation << "\nCFL 3: " << unstable.message << "\n";
+    EXPECT_FALSE(stable.stopped) << stable.message;
+    EXPECT_TRUE(unstable.stopped);
+    EXPECT_NE(unstable.message.find("CFL too large"), std::string::npos) << unstable.message;
+}
+
+// c0 = 5, 10, 20, 40 sqrt(g 2a): the density error of weak compressibility scales like (U / c0)^2
+// (VALIDATION.md section 5). Check (proposed): it falls at least like (U / c0)^1 at each doubling, and
+// the front speed stays within the physical bounds [1.2, 2] (section 2) at every c0.
+TEST(Stability, SoundSpeedSweep) {
+    double previous = 0.0;
+    for (double factor : {5.0, 10.0, 20.0, 40.0}) {
+        cases::RunOverrides o = coarseDamBreak();
+        o.c0Factor = factor;
+        const Outcome r = runDamBreak(o, "c0_" + std::to_string(static_cast<int>(factor)));
+        ASSERT_FALSE(r.stopped) << r.message;
+        const cases::FrontComparison c = front(r);
+        std::cout << "c0/sqrt(g 2a) = " << factor << ": max |rho/rho0 - 1| = " << r.maxDensityDeviation
+                  << ", front RMS relative " << c.rmsRelativeError << ", dZ/dT " << c.frontSpeed << "\n";
+        if (previous > 0.0) {
+            EXPECT_LE(r.maxDensityDeviation, previous / 2.0) << "c0 factor " << factor;
+        }
+        EXPECT_GE(c.frontSpeed, 1.2);
+        EXPECT_LE(c.frontSpeed, 2.0);
+        previous = r.maxDensityDeviation;
+    }
+}
+
+// alpha = 0, 0.01, 0.1: each run is stable or detected, never NaNs in its frames (the monitor checks
+// every step); the stable ones keep the density within 3% (section 4).
+TEST(Stability, ArtificialViscositySweep) {
+    for (double alpha : {0.0, 0.01, 0.1}) {
+        cases::RunOverrides o = coarseDamBreak();
+        o.alpha = alpha;
+        std::ostringstream tag;
+        tag << "alpha" << alpha;
+        const Outcome r = runDamBreak(o, tag.str());
+        std::cout << "alpha " << alpha << ": " << (r.stopped ? r.message : "stable")
+                  << ", max |rho/rho0 - 1| " << r.maxDensityDeviation << "\n";
+        if (r.stopped) {
+            EXPECT_NE(r.message.find("run went unstable"), std::string::npos) << r.message;
+        } else {
+            EXPECT_LT(r.maxDensityDeviation, 0.03);
+        }
+        EXPECT_TRUE(std::isfinite(r.maxDensityDeviation));
+    }
+}
+
+// Still water for 40 s (four times the validation run) at H/dx = 15: no spurious growth of kinetic
+// energy. Check (proposed, VALIDATION.md section 1): the final kinetic energy below its peak, and the
+// final max |v| below 1% of sqrt(g H).
+TEST(Stability, LongStillWaterRun) {
+    cases::RunOverrides o;
+    o.resolution = 15;
+    o.endTime = 40.0;
+    cases::CaseSetup setup = cases::findCase("hydrostatic_tank")->make(o);
+    const Outcome r = run(setup, "still_water");
+    const double depth = cases::HydrostaticTankParams{}.depth;
+    std::cout << "still water 40 s: kinetic energy peak " << r.peakKineticEnergy << " J/m, final "
+              << r.finalKineticEnergy << " J/m, final max |v|/sqrt(gH) "
+              << r.finalMaxSpeed / std::sqrt(9.81 * depth) << "\n";
+    ASSERT_FALSE(r.stopped) << r.message;
+    EXPECT_LT(r.finalKineticEnergy, r.peakKineticEnergy);
+    EXPECT_LT(r.finalMaxSpeed / std::sqrt(9.81 * depth), 0.01);
+}
+
+// The towed body started impulsively (full speed at t = 0) and with the default ramp over 5 T/U, at
+// T/dx = 2 for 10 T/U: the impulsive start must not blow particles off or into the body (section 5):
+// no boundary particle lost, no fluid particle inside the body, and the run stable.
+TEST(Stability, ImpulsiveAndRampedTransomStart) {
+    for (double ramp : {0.0, 5.0}) {
+        cases::TransomParams p;
+        p.froude = 2.5;
+        p.resolution = 2.0;
+        p.rampTime = ramp;
+        cases::RunOverrides o;
+        o.endTime = 10.0 * p.draft / (p.froude * std::sqrt(9.81 * p.draft));
+        cases::CaseSetup setup = cases::makeTransomSetup(p, o, "transom");
+        auto* probe = dynamic_cast<cases::TransomProbe*>(setup.probes.front().get());
+        const Outcome r = run(setup, ramp == 0.0 ? "transom_impulsive" : "transom_ramped");
+        const cases::TransomResults res = probe->results();
+        std::cout << (ramp == 0.0 ? "impulsive" : "ramped 5 T/U")
+                  << " start: " << (r.stopped ? r.message : "stable") << ", max |rho/rho0 - 1| "
+                  << r.maxDensityDeviation << ", most fluid inside the body " << res.maxFluidInBody
+                  << ", boundary lost " << res.boundaryLost << "\n";
+        EXPECT_FALSE(r.stopped) << r.message;
+        EXPECT_EQ(res.boundaryLost, 0);
+        EXPECT_EQ(res.maxFluidInBody, 0);
+    }
+}
