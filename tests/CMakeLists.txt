@@ -31,3 +31,9 @@ set_tests_properties(cli_errors PROPERTIES LABELS smoke)
 
 add_test(NAME paraview_render COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_check.sh $<TARGET_FILE:sph_omp>)
 set_tests_properties(paraview_render PROPERTIES LABELS smoke SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# Error against run time, quick mode: every error falls as the resolution rises (VALIDATION.md section 6).
+add_test(NAME error_vs_runtime_quick
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/error_vs_runtime.sh --quick --exe $<TARGET_FILE:sph_omp>
+                 ${CMAKE_CURRENT_BINARY_DIR}/error_vs_runtime_quick)
+set_tests_properties(error_vs_runtime_quick PROPERTIES LABELS convergence ENVIRONMENT OMP_NUM_THREADS=1)
