@@ -1,6 +1,7 @@
 // Health checks of the particle state, and the words for what went wrong.
 #include "solver/health.hpp"
 
+#include <algorithm>
 #include <climits>
 #include <cmath>
 #include <sstream>

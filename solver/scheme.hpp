@@ -13,8 +13,9 @@ using RatesFunction = void (*)(ParticleSet&, const neighbors::CellGrid&, const C
 
 // Picks the rates pass for the viscosity model (and whether its coefficient differs at walls) and the
 // XSPH switch of the settings: fluid particles get continuity, momentum with the viscosity policy,
-// XSPH only when eps > 0, and the signal speed of the time step; boundary particles get continuity only with the dynamic boundary, nothing with the
-// extrapolated wall pressure (its own pass, run before the rates, sets their pressure).
+// XSPH only when eps > 0, and the signal speed of the time step; boundary particles get continuity only with
+// the dynamic boundary, nothing with the extrapolated wall pressure (its own pass, run before the rates, sets
+// their pressure).
 RatesFunction selectRatesFunction(const SolverSettings& s);
 
 } // namespace sph

@@ -13,7 +13,7 @@ enum class ViscosityModel { Artificial, None };
 
 // How wall and body particles get their pressure.
 enum class BoundaryModel {
-    Dynamic,               // dynamic boundary (Crespo et al. 2007): continuity, density floored (paper)
+    Dynamic,               // the paper's dynamic boundary particles (Crespo et al. 2007): continuity
     PressureExtrapolation, // from the neighbouring fluid (Adami et al. 2012): holds suction, no floor
 };
 

@@ -23,7 +23,8 @@ class Simulation {
     //  2. rates at t^n; dt from them (Monaghan & Kos); predictor phi^{n+1/2} = phi^n + dt/2 rate^n;
     //  3. rates at t^{n+1/2}; phi^{n+1} = 2 (phi^n + dt/2 rate^{n+1/2}) - phi^n = phi^n + dt rate^{n+1/2};
     //  4. every filterInterval steps the MLS density filter; the EOS gives P^{n+1}.
-    // Fluid particles take all three updates; boundary particles take density, and positions from
+    // Fluid particles take all three updates; boundary particles take density (dynamic boundary; with the
+    // extrapolated wall pressure its pass sets their pressure before each rates pass), and positions from
     // their prescribed velocity (walls: zero). The grid's cells are padded by a skin, and it is
     // rebuilt inside the step only when particles have moved more than half the skin.
     void step();
