@@ -7,12 +7,12 @@
 #include "cases/run_case.hpp"
 #include "cases/transom.hpp"
 #include "cases/transom_probe.hpp"
+#include "read_csv.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -43,14 +43,7 @@ Outcome run(cases::CaseSetup& setup, const std::string& tag) {
         out.stopped = true;
         out.message = e.what();
     }
-    std::ifstream diag(out.dir / "diagnostics.csv");
-    std::string line;
-    std::getline(diag, line);
-    while (std::getline(diag, line)) {
-        std::vector<double> row;
-        std::stringstream ss(line);
-        std::string cell;
-        while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
+    for (const std::vector<double>& row : test::readCsv(out.dir / "diagnostics.csv")) {
         out.maxDensityDeviation = std::max(out.maxDensityDeviation, row[4]);
         out.peakKineticEnergy = std::max(out.peakKineticEnergy, row[3]);
         out.finalKineticEnergy = row[3];
@@ -66,16 +59,8 @@ Outcome runDamBreak(const cases::RunOverrides& o, const std::string& tag) {
 
 cases::FrontComparison front(const Outcome& r) {
     std::vector<cases::FrontSample> series;
-    std::ifstream in(r.dir / "front.csv");
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line)) {
-        std::stringstream ss(line);
-        std::string t, x;
-        std::getline(ss, t, ',');
-        std::getline(ss, x, ',');
-        series.push_back({std::stod(t), std::stod(x)});
-    }
+    for (const std::vector<double>& row : test::readCsv(r.dir / "front.csv"))
+        series.push_back({row[0], row[1]});
     return cases::compareWithMartinMoyce(series);
 }
 

@@ -4,6 +4,7 @@
 #include "cases/run_case.hpp"
 #include "cases/transom.hpp"
 #include "cases/transom_probe.hpp"
+#include "read_csv.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -48,15 +49,8 @@ TransomRun runTransom(double froude) {
     runCase(setup, dir, log);
     run.log = log.str();
     run.results = dynamic_cast<TransomProbe&>(*setup.probes.front()).results();
-    std::ifstream diag(dir / "diagnostics.csv");
-    std::string line;
-    std::getline(diag, line);
-    while (std::getline(diag, line)) {
-        std::stringstream ss(line);
-        std::string cell;
-        for (int k = 0; k < 5; ++k) std::getline(ss, cell, ',');
-        run.maxDensityDeviation = std::max(run.maxDensityDeviation, std::stod(cell));
-    }
+    for (const std::vector<double>& row : sph::test::readCsv(dir / "diagnostics.csv"))
+        run.maxDensityDeviation = std::max(run.maxDensityDeviation, row[4]); // max_density_deviation
     return run;
 }
 

@@ -4,6 +4,7 @@
 #include "cases/hydrostatic_tank.hpp"
 #include "cases/registry.hpp"
 #include "cases/run_case.hpp"
+#include "read_csv.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,25 +15,10 @@
 #include <sstream>
 
 using namespace sph;
+using sph::test::readCsv;
 namespace fs = std::filesystem;
 
 namespace {
-
-// Rows of a numeric CSV written by the run (header skipped).
-std::vector<std::vector<double>> readCsv(const fs::path& path) {
-    std::ifstream in(path);
-    std::string line;
-    std::getline(in, line);
-    std::vector<std::vector<double>> rows;
-    while (std::getline(in, line)) {
-        std::vector<double> row;
-        std::stringstream ss(line);
-        std::string cell;
-        while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
-        rows.push_back(row);
-    }
-    return rows;
-}
 
 fs::path runDefault(const std::string& name, const cases::RunOverrides& o = {}, const std::string& tag = "") {
     const fs::path dir = fs::temp_directory_path() / ("sph_omp_validation_" + name + tag);
