@@ -46,6 +46,7 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     s.eos.c0 = checked(o.c0, "--c0", 1e-3, 1e6, s.eos.c0);
     if (o.viscosity) s.viscosity = *o.viscosity;
     if (o.boundary) s.boundary = *o.boundary;
+    if (o.boundaryFloor) s.boundaryDensityFloor = *o.boundaryFloor;
     s.densityBand = checked(o.densityBand, "--density-band", 1e-4, 10.0, s.densityBand);
     if (o.filterInterval) {
         if (*o.filterInterval < 0) throw std::invalid_argument("--filter-interval must be >= 0 steps");

@@ -72,6 +72,12 @@ int main(int argc, char** argv) {
                    "continuity, kept >= rho0) or "
                    "extrapolated (from the fluid, Adami et al. 2012); default: the case's")
         ->transform(CLI::CheckedTransformer(boundaryNames, CLI::ignore_case));
+    const std::map<std::string, bool> onOff{{"on", true}, {"off", false}};
+    app.add_option("--boundary-floor", o.boundaryFloor,
+                   "Dynamic boundary: on keeps a wall/body particle's density >= rho0 (its pressure >= 0, a "
+                   "wall never pulls), off lets it follow continuity below rho0 (a wall holds suction); "
+                   "default: the case's")
+        ->transform(CLI::CheckedTransformer(onOff, CLI::ignore_case));
     app.add_option("--density-band", o.densityBand,
                    "Health monitor: stop when a fluid density leaves rho0 (1 +- band) [-]; default 0.3");
     app.add_option("--filter-interval", o.filterInterval,

@@ -80,9 +80,9 @@ class Progress {
     io::writeVtu(outputDir / failure, ps, io::defaultOutputFields(), {}, sim.time()); // every field
     const Diagnostics d = computeDiagnostics(good, sim.settings().eos.rho0);
     std::ostringstream msg;
-    msg << std::setprecision(6) << "run went unstable at t = " << sim.time() << " s, step " << sim.stepCount()
-        << ": " << describe(h, sim.settings(), d.maxSpeed) << "; last good state (t = " << tGood
-        << " s) is the series' last frame, the failing one " << failure;
+    msg << std::setprecision(6) << "run stopped by the health monitor at t = " << sim.time() << " s, step "
+        << sim.stepCount() << ": " << describe(h, sim.settings(), d.maxSpeed)
+        << "; last good state (t = " << tGood << " s) is the series' last frame, the failing one " << failure;
     throw std::runtime_error(msg.str());
 }
 
@@ -105,13 +105,13 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "filter-interval = " << s.filterInterval << "\n";
     out << "viscosity = \"" << toString(s.viscosity) << "\"\n";
     out << "boundary = \"" << toString(s.boundary) << "\"\n";
+    out << "boundary-floor = \"" << (s.boundaryDensityFloor ? "on" : "off") << "\"\n";
     out << "density-band = " << s.densityBand << "\n";
     for (const auto& [key, value] : setup.configKeys) out << key << " = " << value << "\n";
     out << std::setprecision(6) << "# derived: dx = " << s.dx << " m, h = " << s.h()
         << " m (h/dx = " << s.hOverDx << "), rho0 = " << s.eos.rho0 << " kg/m^3, gamma = " << s.eos.gamma
         << ", c0 / reference speed = " << s.eos.c0 / setup.referenceSpeed << ", gravity ramp "
-        << s.gravityRampTime
-        << " s, dynamic-boundary density floor rho0: " << (s.boundaryDensityFloor ? "on" : "off") << "\n";
+        << s.gravityRampTime << " s\n";
     out << "# particles = " << setup.particles.size() << ", threads = " << omp_get_max_threads() << "\n";
     for (const std::string& note : setup.notes) out << "# " << note << "\n";
     return out.str();

@@ -6,6 +6,7 @@
 #include "cases/transom_probe.hpp"
 #include "cases/wake_metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -22,11 +23,12 @@ double rampDistance(double U, double tRamp, double t) {
     return 0.5 * U * (t - tRamp / M_PI * std::sin(M_PI * t / tRamp));
 }
 
-// The body: kWallLayers layers of particles parallel to the sloped bow (spacing dx along the slope,
-// the outer layer dx/2 inside it, each ending on the vertical face's outer column), so that the bow's
-// surface, and the stem where it meets the vertical face, are as solid as a flat wall; the rest of
-// the outline filled on the dx lattice, except the lattice points closer than 3/4 dx to a layer
-// particle.
+// The body: kWallLayers layers of particles parallel to the sloped bow (the outer layer dx/2 inside
+// it), layer k running from the bottom's lattice row k (y = -T + (k + 1/2) dx) to the vertical face's
+// outer column (x = bow - dx/2) at a spacing of about dx, so that the bow's surface, the knuckle where
+// it meets the bottom and the stem where it meets the vertical face are as solid as a flat wall; the
+// rest of the outline filled on the dx lattice, except the lattice points closer than 3/4 dx to a
+// layer particle.
 void addTransomBody(ParticleSet& out, const TransomParams& p, const TransomLayout& L,
                     const std::function<Real(Real)>& rhoAt) {
     const double T = L.T;
@@ -36,16 +38,28 @@ void addTransomBody(ParticleSet& out, const TransomParams& p, const TransomLayou
     const Vec tangent = slope.normalized();
     const Vec inward(-tangent.y(), tangent.x()); // into the body
     auto inside = [&](const Vec& r) { return insideTransomBody(p, T, r.x() - L.transomStart, r.y(), 0.0); };
-    // Each layer ends on the vertical face's outer column x = bow - dx/2 and steps back from there by
-    // dx, so the layers' ends continue that column (about 1.05 dx apart) instead of leaving notches.
     const double faceX = L.transomStart + p.bodyLength * T - 0.5 * dx;
     std::vector<Vec> layers;
     for (int k = 0; k < kWallLayers; ++k) {
         const Vec start = knuckle + (k + 0.5) * dx * inward;
-        for (double s = (faceX - start.x()) / tangent.x(); s > 0.25 * dx; s -= dx) {
-            const Vec r = start + s * tangent;
+        // The bottom end: row k's last lattice point before the layer crosses that row. Both ends on
+        // the lattice, the layers continue the bottom's rows and the face's outer column without a notch.
+        const double rowY = knuckle.y() + (k + 0.5) * dx;
+        const double crossX = start.x() + (rowY - start.y()) / tangent.y() * tangent.x() - L.transomStart;
+        const Vec anchor(L.transomStart + (std::floor(crossX / dx - 0.5) + 0.5) * dx, rowY);
+        // The top end: the outer column's lattice point nearest to where the layer meets it.
+        const double crossY = start.y() + (faceX - start.x()) / tangent.x() * tangent.y() - knuckle.y();
+        Vec top(faceX, knuckle.y() + (std::round(crossY / dx - 0.5) + 0.5) * dx);
+        if (!inside(top)) top.y() += dx;
+        const double sBottom = (anchor - start).dot(tangent);
+        const double sTop = (top - start).dot(tangent);
+        const int intervals = std::max(1, static_cast<int>(std::lround((sTop - sBottom) / dx)));
+        layers.push_back(anchor);
+        for (int i = 1; i < intervals; ++i) {
+            const Vec r = start + (sBottom + (sTop - sBottom) * i / intervals) * tangent;
             if (inside(r)) layers.push_back(r);
         }
+        layers.push_back(top);
     }
     ParticleSet lattice;
     addBoundaryBlock(lattice, Vec(L.transomStart, -T),

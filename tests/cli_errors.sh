@@ -23,6 +23,7 @@ expect_error "cfl" --case dam_break --cfl 0
 expect_error "c0" --case dam_break --c0 5 --c0-factor 10
 expect_error "boundary" --case dam_break --boundary mirrored
 expect_error "boundary-viscosity" --case dam_break --boundary-viscosity -1
+expect_error "boundary-floor" --case dam_break --boundary-floor maybe
 expect_error "no case" --end-time 1
 expect_error "not writable\|cannot create" --case dam_break --output /proc/sph_omp_out
 printf 'case = "dam_break"\nresolutoin = 3\n' > "$tmp/bad.toml"
@@ -43,14 +44,15 @@ else
 fi
 # The transom's own options are part of its config.toml too.
 if (cd "$tmp" && "$exe" --case transom --froude 3 --draft 0.5 --resolution 2 --end-time 0.001 \
-        --boundary extrapolated --boundary-viscosity 0.5 --output tr1 >/dev/null &&
+        --boundary extrapolated --boundary-viscosity 0.5 --boundary-floor off --output tr1 >/dev/null &&
     "$exe" --config tr1/config.toml --output tr2 >/dev/null) &&
     grep -q "^froude = 3$" "$tmp/tr2/config.toml" && grep -q "^draft = 0.5$" "$tmp/tr2/config.toml" &&
     grep -q '^boundary = "extrapolated"$' "$tmp/tr2/config.toml" &&
-    grep -q "^boundary-viscosity = 0.5$" "$tmp/tr2/config.toml"; then
-    echo "ok: transom --froude/--draft/--boundary/--boundary-viscosity rerun from config.toml"
+    grep -q "^boundary-viscosity = 0.5$" "$tmp/tr2/config.toml" &&
+    grep -q '^boundary-floor = "off"$' "$tmp/tr2/config.toml"; then
+    echo "ok: transom --froude/--draft/--boundary/--boundary-viscosity/--boundary-floor rerun from config.toml"
 else
-    echo "FAIL: transom config.toml lost --froude, --draft, --boundary or --boundary-viscosity"; fail=1
+    echo "FAIL: transom config.toml lost --froude, --draft, --boundary, --boundary-viscosity or --boundary-floor"; fail=1
 fi
 expect_error "froude" --case transom_fn2 --froude 3
 expect_error "density-band" --case dam_break --density-band 0

@@ -49,3 +49,33 @@ TEST(Integrator, ConvergesAtSecondOrder) {
     EXPECT_NEAR(orderY, 2.0, 0.3) << "position errors " << coarse.first << " -> " << fine.first;
     EXPECT_NEAR(orderV, 2.0, 0.3) << "velocity errors " << coarse.second << " -> " << fine.second;
 }
+
+namespace {
+
+// A dynamic wall particle with one fluid particle leaving it: continuity lowers the wall's density,
+// which the floor (the default) stops at rho0 and --boundary-floor off lets fall below it.
+Real wallDensityAfterFluidLeaves(bool floor) {
+    const Real dx = 0.01;
+    SolverSettings s = freeSettings(dx);
+    s.boundaryDensityFloor = floor;
+    ParticleSet ps;
+    ps.add(Vec::Zero(), Vec::Zero(), s.eos.rho0, s.eos.rho0 * dx * dx, ParticleType::Wall);
+    ps.add(Vec(0.0, 0.7 * dx), Vec(0.0, 0.5), s.eos.rho0, s.eos.rho0 * dx * dx, ParticleType::Fluid);
+    Simulation sim(ps, s);
+    for (int k = 0; k < 5; ++k) sim.step();
+    const ParticleSet& out = sim.particles();
+    for (int i = 0; i < out.size(); ++i)
+        if (out.type[i] == ParticleType::Wall) return out.rho[i];
+    ADD_FAILURE() << "wall particle missing";
+    return 0.0;
+}
+
+} // namespace
+
+TEST(Integrator, DynamicBoundaryFloorKeepsWallDensityAtRho0) {
+    const Real rho0 = SolverSettings().eos.rho0;
+    const Real floored = wallDensityAfterFluidLeaves(true);
+    const Real free = wallDensityAfterFluidLeaves(false);
+    EXPECT_EQ(floored, rho0);
+    EXPECT_LT(free, rho0 * (1.0 - 1e-6)) << "without the floor continuity must lower the wall's density";
+}

@@ -97,7 +97,7 @@ TEST(UnstableRun, IsStoppedWithTheCauseAndLeavesAReadableSeries) {
     } catch (const std::runtime_error& e) {
         message = e.what();
     }
-    EXPECT_NE(message.find("run went unstable"), std::string::npos) << message;
+    EXPECT_NE(message.find("stopped by the health monitor"), std::string::npos) << message;
     EXPECT_NE(message.find("CFL too large"), std::string::npos) << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
 

@@ -121,7 +121,7 @@ TEST(Stability, ArtificialViscositySweep) {
         std::cout << "alpha " << alpha << ": " << (r.stopped ? r.message : "stable")
                   << ", max |rho/rho0 - 1| " << r.maxDensityDeviation << "\n";
         if (r.stopped) {
-            EXPECT_NE(r.message.find("run went unstable"), std::string::npos) << r.message;
+            EXPECT_NE(r.message.find("stopped by the health monitor"), std::string::npos) << r.message;
         } else {
             EXPECT_LT(r.maxDensityDeviation, 0.03);
         }
@@ -223,7 +223,7 @@ TEST(Stability, TransomWithoutArtificialViscosity) {
     cases::TransomResults res;
     const Outcome r = runTransom(2.5, 0.0, 2.0, 0.5, 0.25, res);
     if (r.stopped) {
-        EXPECT_NE(r.message.find("run went unstable"), std::string::npos) << r.message;
+        EXPECT_NE(r.message.find("stopped by the health monitor"), std::string::npos) << r.message;
     } else {
         EXPECT_EQ(res.boundaryLost, 0);
     }

@@ -1,11 +1,14 @@
 // Unit tests of the transom measurements: the free-surface rule and the crest analysis.
+#include "cases/case.hpp"
 #include "cases/free_surface.hpp"
 #include "cases/transom.hpp"
 #include "cases/wake_metrics.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 using namespace sph;
 using namespace sph::cases;
@@ -93,4 +96,51 @@ TEST(Transom, LayoutLeavesRoomForTheWakeAndTheBody) {
     EXPECT_FALSE(insideTransomBody(p, L.T, -0.1, -0.5, 0.0));
     EXPECT_FALSE(insideTransomBody(p, L.T, 9.5, -0.5, 0.0)); // under the bow slope
     EXPECT_TRUE(insideTransomBody(p, L.T, 9.5, -0.1, 0.0));
+}
+
+// The body's surface has no hole a fluid particle fits into: walking the outline dx/2 inside it (the
+// transom face, the bottom, the knuckle, the sloped bow, the stem, the vertical bow face) in steps of
+// dx/20, the nearest body particle is never farther than 0.6 dx (0.5 dx on a lattice row; a notch of
+// one missing particle gives about 0.7 dx and more), at resolutions that put the knuckle and the stem
+// at different places relative to the lattice.
+TEST(Transom, BodySurfaceHasNoHoles) {
+    for (double resolution : {2.0, 3.0, 4.0, 4.5, 5.0, 6.0}) {
+        TransomParams p;
+        p.froude = 2.0;
+        p.resolution = resolution;
+        const CaseSetup setup = makeTransomSetup(p, RunOverrides{}, "transom");
+        const TransomLayout L = transomLayout(p);
+        const double dx = L.dx;
+        const double T = L.T;
+        std::vector<Vec> body;
+        for (int i = 0; i < setup.particles.size(); ++i)
+            if (setup.particles.type[i] == ParticleType::Body) body.push_back(setup.particles.r[i]);
+        // The outline dx/2 inside, relative to the transom face, as a polyline.
+        const double in = 0.5 * dx;
+        const double knuckleX = (p.bodyLength - p.bowLength) * T;
+        const double slope = 1.0 / p.bowLength;
+        const double rise = in * std::sqrt(1.0 + slope * slope); // the inset slope lies this much higher
+        const std::vector<Vec> outline{
+            Vec(in, p.freeboard * T - in), Vec(in, -T + in), Vec(knuckleX - (rise - in) / slope, -T + in),
+            Vec(p.bodyLength * T - in, rise - slope * in), Vec(p.bodyLength * T - in, p.freeboard * T - in)};
+        double worst = 0.0;
+        Vec worstAt = Vec::Zero();
+        for (std::size_t k = 0; k + 1 < outline.size(); ++k) {
+            const Vec a = outline[k];
+            const Vec b = outline[k + 1];
+            const int steps = static_cast<int>(std::ceil((b - a).norm() / (0.05 * dx)));
+            for (int s = 0; s <= steps; ++s) {
+                const Vec q = a + (b - a) * (static_cast<double>(s) / steps) + Vec(L.transomStart, 0.0);
+                double nearest = 1e30;
+                for (const Vec& r : body) nearest = std::min(nearest, (r - q).norm());
+                if (nearest > worst) {
+                    worst = nearest;
+                    worstAt = q - Vec(L.transomStart, 0.0);
+                }
+            }
+        }
+        EXPECT_LE(worst, 0.6 * dx) << "T/dx = " << resolution << ": a hole at xi = " << worstAt.x() / T
+                                   << " T, y = " << worstAt.y() / T << " T (nearest body particle "
+                                   << worst / dx << " dx away)";
+    }
 }
