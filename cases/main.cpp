@@ -46,6 +46,9 @@ int main(int argc, char** argv) {
     app.add_option("--froude", o.froude,
                    "Transom: draft Froude number Fn_T = U / sqrt(g T) [-]; default 2.5");
     app.add_option("--draft", o.draft, "Transom: draft T [m]; default 1");
+    app.add_option("--ramp", o.ramp,
+                   "Transom: time over which the body's speed ramps from 0 to U, (1 - cos) / 2 [T/U]; "
+                   "default 5");
     app.add_option("--end-time", o.endTime, "Simulated time to run [s]; default: the case's");
     app.add_option("--output-interval", o.outputInterval,
                    "Simulated time between frames [s]; default: the case's");

@@ -131,6 +131,11 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
             throw std::invalid_argument("--draft must be in (0, 100] m, got " + std::to_string(*o.draft));
         p.draft = *o.draft;
     }
+    if (o.ramp) {
+        if (!std::isfinite(*o.ramp) || *o.ramp < 0.0 || *o.ramp > 200.0)
+            throw std::invalid_argument("--ramp must be in [0, 200] T/U, got " + std::to_string(*o.ramp));
+        p.rampTime = *o.ramp;
+    }
     p.resolution = o.paperResolution ? std::sqrt(kPaperParticles / transomFluidArea(p))
                                      : resolvedResolution(o, p.resolution);
     const TransomLayout L = transomLayout(p);
@@ -175,6 +180,7 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     setup.bodyInterior = [p, L](const Vec& r, Real t) { return deepInsideTransomBody(p, L, r, t); };
     if (name == kGenericName) setup.configKeys.emplace_back("froude", p.froude);
     setup.configKeys.emplace_back("draft", p.draft);
+    setup.configKeys.emplace_back("ramp", p.rampTime);
 
     std::ostringstream note;
     note << std::setprecision(4) << "Fn_T = " << p.froude << ", T = " << L.T << " m, U = " << L.U

@@ -104,7 +104,7 @@ TEST(Transom, LayoutLeavesRoomForTheWakeAndTheBody) {
 // one missing particle gives about 0.7 dx and more), at resolutions that put the knuckle and the stem
 // at different places relative to the lattice.
 TEST(Transom, BodySurfaceHasNoHoles) {
-    for (double resolution : {2.0, 3.0, 4.0, 4.5, 5.0, 6.0}) {
+    for (double resolution : {2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0}) {
         TransomParams p;
         p.froude = 2.0;
         p.resolution = resolution;
