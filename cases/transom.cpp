@@ -42,24 +42,19 @@ void addTransomBody(ParticleSet& out, const TransomParams& p, const TransomLayou
     std::vector<Vec> layers;
     for (int k = 0; k < kWallLayers; ++k) {
         const Vec start = knuckle + (k + 0.5) * dx * inward;
-        // The bottom end: row k's last lattice point before the layer crosses that row. Both ends on
-        // the lattice, the layers continue the bottom's rows and the face's outer column without a notch.
+        // The bottom end: row k's last lattice point before the layer crosses that row, so that the
+        // layer continues the bottom's row without a notch at the knuckle.
         const double rowY = knuckle.y() + (k + 0.5) * dx;
         const double crossX = start.x() + (rowY - start.y()) / tangent.y() * tangent.x() - L.transomStart;
         const Vec anchor(L.transomStart + (std::floor(crossX / dx - 0.5) + 0.5) * dx, rowY);
-        // The top end: the outer column's lattice point nearest to where the layer meets it.
-        const double crossY = start.y() + (faceX - start.x()) / tangent.x() * tangent.y() - knuckle.y();
-        Vec top(faceX, knuckle.y() + (std::round(crossY / dx - 0.5) + 0.5) * dx);
-        if (!inside(top)) top.y() += dx;
         const double sBottom = (anchor - start).dot(tangent);
-        const double sTop = (top - start).dot(tangent);
+        const double sTop = (faceX - start.x()) / tangent.x(); // the top end, on the outer column
         const int intervals = std::max(1, static_cast<int>(std::lround((sTop - sBottom) / dx)));
         layers.push_back(anchor);
-        for (int i = 1; i < intervals; ++i) {
+        for (int i = 1; i <= intervals; ++i) {
             const Vec r = start + (sBottom + (sTop - sBottom) * i / intervals) * tangent;
             if (inside(r)) layers.push_back(r);
         }
-        layers.push_back(top);
     }
     ParticleSet lattice;
     addBoundaryBlock(lattice, Vec(L.transomStart, -T),
