@@ -22,7 +22,7 @@ void checkCaseOptions(const CaseInfo& info, const RunOverrides& o) {
     if (o.froude && !info.takesFroude)
         throw std::invalid_argument("--froude applies to the case 'transom', not to '" + info.name + "'");
     if (o.draft && !info.takesDraft) throw std::invalid_argument("case '" + info.name + "' takes no --draft");
-    if (o.ramp && !info.takesDraft) throw std::invalid_argument("case '" + info.name + "' takes no --ramp");
+    if (o.ramp && !info.takesRamp) throw std::invalid_argument("case '" + info.name + "' takes no --ramp");
     if (o.paperResolution && !info.hasPaperResolution)
         throw std::invalid_argument("case '" + info.name + "' has no paper resolution");
 }

@@ -80,6 +80,7 @@ struct CaseInfo {
     double coarseResolution = 8.0;   // coarsest sensible --resolution (smoke tests, quick looks)
     bool takesFroude = false;        // accepts --froude
     bool takesDraft = false;         // accepts --draft
+    bool takesRamp = false;          // accepts --ramp
     bool hasPaperResolution = false; // accepts --resolution paper
 };
 

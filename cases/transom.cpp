@@ -200,6 +200,7 @@ CaseInfo transomInfo(const std::string& name, const std::string& description, do
     info.coarseResolution = 2.0;
     info.takesFroude = name == kGenericName;
     info.takesDraft = true;
+    info.takesRamp = true;
     info.hasPaperResolution = true;
     return info;
 }

@@ -11,7 +11,9 @@
 # --quick: two or three coarse resolutions, and exit 1 unless every error falls as the resolution rises
 #          (the CTest test `error_vs_runtime_quick`);
 # --transom: also the transom at T/dx = 2, 3, 4 (Fn_T = 2.5; about an hour on 2 cores; the environment
-#            variables TRANSOM_RESOLUTIONS and TRANSOM_END_TIME change the resolutions and the end time).
+#            variables TRANSOM_RESOLUTIONS and TRANSOM_END_TIME change the resolutions and the end time;
+#            a transom run the health monitor stops is reported and left out, the finest completed run
+#            is the reference).
 # Errors: hydrostatic tank, RMS of (p - rho0 g (H - y)) / (rho0 g H) in the interior; dam break, the RMS
 # relative front error against Martin & Moyce (which is no convergence reference: see VALIDATION.md),
 # and the RMS of Z(T) against the finest run (self-convergence) at the table's 15 times; transom,
@@ -117,15 +119,21 @@ done
 if [ $transom -eq 1 ]; then
     transom_res=${TRANSOM_RESOLUTIONS:-2 3 4} # the last is the reference
     echo "transom Fn_T = 2.5: T/dx = $transom_res"
+    # A transom run the health monitor stops is reported and left out; the others go on.
+    transom_done=""
     for r in $transom_res; do
-        fig=$(run "transom_$r" resolution "$r" 10 0.2 --case transom_fn2.5 ${TRANSOM_END_TIME:+--end-time $TRANSOM_END_TIME})
+        if ! fig=$( (run "transom_$r" resolution "$r" 10 0.2 --case transom_fn2.5 ${TRANSOM_END_TIME:+--end-time $TRANSOM_END_TIME}) 2>&1); then
+            echo "  T/dx = $r left out: $fig" >&2
+            continue
+        fi
         awk -F, '$1 == "lambda_over_lambda0" { l = $2 } $1 == "a1_over_T" { a = $2 } END { print (l == "" ? "nan" : l), (a == "" ? "nan" : a) }' \
             "$out/transom_$r/metrics.csv" >"$out/transom_$r.metrics"
         echo "$fig" >"$out/transom_$r.fig"
+        transom_done="$transom_done $r"
     done
-    transom_finest=${transom_res##* }
-    read -r lf af <"$out/transom_$transom_finest.metrics"
-    for r in $transom_res; do
+    transom_finest=${transom_done##* }
+    [ -n "$transom_finest" ] && read -r lf af <"$out/transom_$transom_finest.metrics"
+    for r in $transom_done; do
         [ "$r" = "$transom_finest" ] && continue
         read -r l a <"$out/transom_$r.metrics"
         fig=$(cat "$out/transom_$r.fig")
