@@ -203,9 +203,9 @@ Outcome runTransom(double froude, double alpha, double resolution, double develo
 } // namespace
 
 // High Froude numbers (VALIDATION.md section 5: spray, isolated particles, long waves; check no lost
-// wall particles and the wavelength still near lambda0). Fn_T = 3, with a developed wake, does not pass
-// yet (fluid gets onto the bow's stem at t = 3.7 s at T/dx = 2 and 3): it is the long validation's
-// TransomValidation.HighFroude3 (tests/test_transom_validation.cpp), reported in the README.
+// wall particles and the wavelength still near lambda0). Fn_T = 3, with a developed wake, takes 4 minutes
+// on 2 threads: it is the long validation's TransomValidation.HighFroude3
+// (tests/test_transom_validation.cpp), reported in the README.
 //
 // Fn_T = 4 (lambda0 = 100 T) at T/dx = 2 for 0.75 lambda0 after the ramp, which fits the suite (the wake
 // is too short for a wavelength): stable, no boundary particle lost, no fluid inside the body.

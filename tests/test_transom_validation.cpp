@@ -94,7 +94,8 @@ TEST(TransomValidation, Froude2And25AgainstPhysicalBounds) {
 // VALIDATION.md section 5, high Froude number: Fn_T = 3 at T/dx = 3 with 2 lambda0 of travel after the
 // ramp (a wake of about one wavelength): it must run (the health monitor stops it if a fluid particle
 // gets inside the body), lose no boundary particle, and keep lambda/lambda0 within [0.75, 1.05]
-// (section 3). FAILS at present: a fluid particle reaches the bow's stem at t = 3.8 s (README).
+// (section 3). Passes since the knuckle's hole was closed (before, a fluid particle reached the bow's
+// stem at t = 3.8 s; README).
 TEST(TransomValidation, HighFroude3) {
     omp_set_num_threads(2);
     TransomParams p;
