@@ -29,30 +29,41 @@ struct TransomRun {
     TransomResults results;
     double maxDensityDeviation = 0.0;
     std::string log;
+    std::string stopped; // the health monitor's message if it stopped the run, else empty
 };
 
-TransomRun runTransom(double froude) {
-    omp_set_num_threads(1);
-    TransomParams p;
-    p.froude = froude;
-    p.resolution = kResolution;
-    // Two developed wavelengths behind the transom at the window start are enough for the first two
-    // crests (at about lambda/2 and 3 lambda/2); the default run develops three.
-    p.developLengths = 4.0;
-    p.wakeLengths = 2.0;
-    std::ostringstream name;
-    name << "transom_validation_fn" << froude;
-    CaseSetup setup = makeTransomSetup(p, {}, name.str());
+// Runs the transom case for p on `threads` threads into a temporary folder named `name`.
+TransomRun runTransom(const TransomParams& p, const std::string& name, int threads) {
+    omp_set_num_threads(threads);
+    CaseSetup setup = makeTransomSetup(p, {}, name);
     TransomRun run;
-    const fs::path dir = fs::temp_directory_path() / name.str();
+    const fs::path dir = fs::temp_directory_path() / name;
     fs::remove_all(dir);
     std::ostringstream log;
-    runCase(setup, dir, log);
+    try {
+        runCase(setup, dir, log);
+    } catch (const std::runtime_error& e) {
+        run.stopped = e.what();
+    }
     run.log = log.str();
     run.results = dynamic_cast<TransomProbe&>(*setup.probes.front()).results();
     for (const std::vector<double>& row : sph::test::readCsv(dir / "diagnostics.csv"))
         run.maxDensityDeviation = std::max(run.maxDensityDeviation, row[4]); // max_density_deviation
     return run;
+}
+
+// Fn_T = 2 or 2.5 at kResolution, one thread. Two developed wavelengths behind the transom at the
+// window start are enough for the first two crests (at about lambda/2 and 3 lambda/2); the default run
+// develops three.
+TransomRun runTransom(double froude) {
+    TransomParams p;
+    p.froude = froude;
+    p.resolution = kResolution;
+    p.developLengths = 4.0;
+    p.wakeLengths = 2.0;
+    std::ostringstream name;
+    name << "transom_validation_fn" << froude;
+    return runTransom(p, name.str(), 1);
 }
 
 } // namespace
@@ -74,6 +85,7 @@ TEST(TransomValidation, Froude2And25AgainstPhysicalBounds) {
     b.join();
     for (const TransomRun* run : {&fn2, &fn25}) {
         std::cout << run->log;
+        ASSERT_TRUE(run->stopped.empty()) << run->stopped;
         const TransomResults& r = run->results;
         const CrestMetrics& c = r.crests;
         std::cout << "  max |rho/rho0 - 1| over the run = " << run->maxDensityDeviation << "\n";
@@ -97,25 +109,16 @@ TEST(TransomValidation, Froude2And25AgainstPhysicalBounds) {
 // (section 3). Passes since the knuckle's hole was closed (before, a fluid particle reached the bow's
 // stem at t = 3.8 s; README).
 TEST(TransomValidation, HighFroude3) {
-    omp_set_num_threads(2);
     TransomParams p;
     p.froude = 3.0;
     p.resolution = kResolution;
     p.developLengths = 2.0;
     p.windowLengths = 0.5;
-    CaseSetup setup = makeTransomSetup(p, {}, "transom_validation_fn3");
-    const fs::path dir = fs::temp_directory_path() / "transom_validation_fn3";
-    fs::remove_all(dir);
-    std::ostringstream log;
-    try {
-        runCase(setup, dir, log);
-    } catch (const std::runtime_error& e) {
-        FAIL() << e.what();
-    }
-    const TransomResults& r = dynamic_cast<TransomProbe&>(*setup.probes.front()).results();
-    std::cout << log.str();
-    EXPECT_EQ(r.boundaryLost, 0);
-    EXPECT_EQ(r.maxFluidInBody, 0);
-    EXPECT_GE(r.lambdaOverLambda0, 0.75);
-    EXPECT_LE(r.lambdaOverLambda0, 1.05);
+    const TransomRun run = runTransom(p, "transom_validation_fn3", 2);
+    std::cout << run.log;
+    ASSERT_TRUE(run.stopped.empty()) << run.stopped;
+    EXPECT_EQ(run.results.boundaryLost, 0);
+    EXPECT_EQ(run.results.maxFluidInBody, 0);
+    EXPECT_GE(run.results.lambdaOverLambda0, 0.75);
+    EXPECT_LE(run.results.lambdaOverLambda0, 1.05);
 }
