@@ -77,8 +77,9 @@ int main(int argc, char** argv) {
         ->transform(CLI::CheckedTransformer(boundaryNames, CLI::ignore_case));
     const std::map<std::string, bool> onOff{{"on", true}, {"off", false}};
     app.add_option("--boundary-floor", o.boundaryFloor,
-                   "Dynamic boundary: on keeps a wall/body particle's density >= rho0 (its pressure >= 0, a "
-                   "wall never pulls), off lets it follow continuity below rho0 (a wall holds suction); "
+                   "Dynamic boundary: on keeps a wall/body particle's density >= rho0 and the fluid's pair "
+                   "pressure term against it >= 0 (a wall never pulls, not even fluid in tension), off lets "
+                   "it follow continuity below rho0 (a wall holds suction); "
                    "default: the case's")
         ->transform(CLI::CheckedTransformer(onOff, CLI::ignore_case));
     app.add_option("--density-band", o.densityBand,

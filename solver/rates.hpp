@@ -167,11 +167,14 @@ RateAccumulator sumOverNeighbors(const RateInputs& in, const neighbors::CellGrid
 // Fills dvdt, drdt, drhodt and muMax of every particle. Fluid particles take FluidTerms, boundary
 // particles (dynamic boundary condition) BoundaryTerms; each particle writes only its own rates.
 // drdt = v_a + eps * XSPH sum for fluid, the prescribed velocity v_a for boundary particles.
+// The wall field (the type as a number, for the terms that tell walls from fluid) is set first.
 template <class Kernel, class FluidTerms, class BoundaryTerms>
 void computeRates(ParticleSet& ps, const neighbors::CellGrid& grid, const Kernel& kernel,
                   const RateParams& prm) {
     const RateInputs in{ps, prm};
     const int n = ps.size();
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) ps.wall[a] = ps.isFluid(a) ? 0.0 : 1.0;
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a) {
         if (ps.isFluid(a)) {

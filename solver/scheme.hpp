@@ -15,7 +15,8 @@ using RatesFunction = void (*)(ParticleSet&, const neighbors::CellGrid&, const C
 // XSPH switch of the settings: fluid particles get continuity, momentum with the viscosity policy,
 // XSPH only when eps > 0, and the signal speed of the time step; boundary particles get continuity only with
 // the dynamic boundary, nothing with the extrapolated wall pressure (its own pass, run before the rates, sets
-// their pressure).
+// their pressure). With the dynamic boundary's density floor (a wall never pulls) the fluid's pair
+// pressure term against a wall or body particle is kept >= 0 as well.
 RatesFunction selectRatesFunction(const SolverSettings& s);
 
 } // namespace sph

@@ -127,6 +127,37 @@ TEST(Rates, XsphMovesAParticleTowardsItsNeighboursVelocity) {
     EXPECT_GT(sim.particles().drdt[a].x(), 0.0);
 }
 
+// A fluid particle in tension (rho < rho0, P < 0) beside a wall particle at P = 0, at rest, no gravity:
+// the paper's symmetric term -m_b (P_a/rho_a^2 + P_b/rho_b^2) grad W pulls it onto the wall; with the
+// floored dynamic boundary (a wall never pulls) the pair's pressure term is max(..., 0) = 0. A second
+// fluid particle in its place still pulls (the clamp is only against walls), and a wall in compression
+// pushes the same with or without the floor.
+TEST(Rates, FlooredWallNeverPullsAFluidParticleInTension) {
+    const Real dx = 0.01;
+    auto accelerationOfFluid = [&](ParticleType other, Real rhoOther, bool floor) {
+        ParticleSet ps;
+        ps.add(Vec(0.0, 0.0), Vec::Zero(), 995.0, 1000.0 * dx * dx, ParticleType::Fluid);
+        ps.add(Vec(dx, 0.0), Vec::Zero(), rhoOther, 1000.0 * dx * dx, other);
+        SolverSettings s = freeSettings(dx);
+        s.boundaryDensityFloor = floor;
+        Simulation sim(ps, s);
+        sim.evaluateRates(0.0);
+        return sim.particles().dvdt[indexOfId(sim.particles(), 0)];
+    };
+    const Real B = 20.0 * 20.0 * 1000.0 / 7.0;
+    auto pOverRho2 = [&](Real rho) { return B * (std::pow(rho / 1000.0, 7.0) - 1.0) / (rho * rho); };
+    const Real m = 1000.0 * dx * dx;
+    const Real pull = m * pOverRho2(995.0) * dWdr(dx, freeSettings(dx).h()); // > 0: towards +x
+    ASSERT_GT(pull, 0.0);
+    EXPECT_NEAR(accelerationOfFluid(ParticleType::Wall, 1000.0, false).x(), pull, 1e-10 * pull);
+    EXPECT_EQ(accelerationOfFluid(ParticleType::Wall, 1000.0, true), Vec::Zero());
+    EXPECT_EQ(accelerationOfFluid(ParticleType::Body, 1000.0, true), Vec::Zero());
+    EXPECT_NEAR(accelerationOfFluid(ParticleType::Fluid, 1000.0, true).x(), pull, 1e-10 * pull);
+    const Vec push = accelerationOfFluid(ParticleType::Wall, 1010.0, false);
+    ASSERT_LT(push.x(), 0.0);
+    EXPECT_EQ(accelerationOfFluid(ParticleType::Wall, 1010.0, true), push);
+}
+
 TEST(Rates, TwoParticlesAtOnePointGiveFiniteRates) {
     const Real dx = 0.01;
     ParticleSet ps = lattice(6, dx, 1000.0, 0.2);

@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
         prm.eps = sim.settings().eps;
         prm.gravity = sim.settings().gravity;
         const double tContinuity = termSeconds<Continuity>(sim, prm, 5);
-        const double tMomentum = termSeconds<Momentum<ArtificialViscosity>>(sim, prm, 5);
+        const double tMomentum = termSeconds<Momentum<ArtificialViscosity, true>>(sim, prm, 5);
         const double tXsph = termSeconds<Xsph>(sim, prm, 5);
         const double tSignal = termSeconds<SignalSpeed>(sim, prm, 5);
 
