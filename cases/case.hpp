@@ -1,6 +1,7 @@
 // What a case is: its particles, settings, motion, run length, output fields and probes.
 #pragma once
 
+#include "io/checkpoint.hpp"
 #include "io/vtu_writer.hpp"
 #include "solver/boundary_motion.hpp"
 #include "solver/health.hpp"
@@ -52,6 +53,10 @@ class Probe {
     virtual void sample(const Simulation& sim) = 0;
     // Called once at the end with the final state: writes the probe's files and summary lines.
     virtual void finish(const Simulation& sim, std::ostream& summary) = 0;
+    // What sample() has gathered and how far its files go, for a checkpoint; resume() takes it back
+    // in place of open() and reopens the files where the checkpoint left them.
+    virtual void save(io::CheckpointWriter& out) = 0;
+    virtual void resume(const std::filesystem::path& outputDir, io::CheckpointReader& in) = 0;
 };
 
 struct CaseSetup {

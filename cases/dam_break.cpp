@@ -36,8 +36,19 @@ class FrontProbe : public Probe {
   public:
     FrontProbe(double a, double dx) : a_(a), dx_(dx) {}
     void open(const std::filesystem::path& dir) override {
-        csv_ = std::make_unique<io::CsvWriter>(dir / "front.csv",
-                                               std::vector<std::string>{"T", "Z", "t_s", "x_m"});
+        csv_ = std::make_unique<io::CsvWriter>(dir / "front.csv", columns());
+    }
+    void save(io::CheckpointWriter& out) override {
+        out.put(std::string("front probe"));
+        out.put(nextT_);
+        out.put(series_);
+        out.put(csv_->bytes());
+    }
+    void resume(const std::filesystem::path& dir, io::CheckpointReader& in) override {
+        in.expect("front probe");
+        nextT_ = in.get<double>();
+        in.get(series_);
+        csv_ = std::make_unique<io::CsvWriter>(dir / "front.csv", columns(), in.get<std::uintmax_t>());
     }
     void sample(const Simulation& sim) override {
         const ParticleSet& ps = sim.particles();
@@ -61,6 +72,7 @@ class FrontProbe : public Probe {
     }
 
   private:
+    static std::vector<std::string> columns() { return {"T", "Z", "t_s", "x_m"}; }
     double a_;
     double dx_;
     double nextT_ = 0.0;

@@ -17,6 +17,8 @@ class PressureProfileProbe : public Probe {
     explicit PressureProfileProbe(HydrostaticTankParams p) : p_(p) {}
     void open(const std::filesystem::path& dir) override { path_ = dir / "pressure_profile.csv"; }
     void sample(const Simulation&) override {}
+    void save(io::CheckpointWriter&) override {} // it samples nothing; finish() writes its file
+    void resume(const std::filesystem::path& dir, io::CheckpointReader&) override { open(dir); }
     void finish(const Simulation& sim, std::ostream& summary) override {
         const ParticleSet& ps = sim.particles();
         const double rho0 = sim.settings().eos.rho0;

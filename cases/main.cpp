@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <stdexcept>
@@ -86,14 +87,39 @@ int main(int argc, char** argv) {
                    "Health monitor: stop when a fluid density leaves rho0 (1 +- band) [-]; default 0.3");
     app.add_option("--filter-interval", o.filterInterval,
                    "MLS density filter every N steps, 0 = off; default 30");
+    sph::cases::RunControl control;
+    double checkpointMinutes = control.checkpointInterval / 60.0;
+    app.add_option("--checkpoint-interval", checkpointMinutes,
+                   "Wall time between checkpoints (OUTPUT/checkpoint.bin; also written on Ctrl-C or SIGTERM, "
+                   "which stop the run) [min], 0 = only on Ctrl-C/SIGTERM; default 30")
+        ->check(CLI::Range(0.0, 1e6));
+    std::string resume;
+    app.add_option("--resume", resume,
+                   "Continue the interrupted run in this folder from its checkpoint, with the options of its "
+                   "config.toml (no other options but --checkpoint-interval)");
     try {
         app.parse(argc, argv);
+        if (!resume.empty()) {
+            for (const CLI::Option* opt : app.get_options())
+                if (opt->count() > 0 && opt->get_name() != "--resume" &&
+                    opt->get_name() != "--checkpoint-interval")
+                    throw CLI::ValidationError("--resume takes its options from " + resume +
+                                               "/config.toml: do not give " + opt->get_name());
+            const std::string configFile = (std::filesystem::path(resume) / "config.toml").string();
+            if (!std::filesystem::is_regular_file(configFile))
+                throw CLI::ValidationError("--resume: no " + configFile);
+            const std::vector<const char*> args{argv[0], "--config", configFile.c_str(), "--output",
+                                                resume.c_str()};
+            app.parse(static_cast<int>(args.size()), args.data());
+            control.resume = true;
+        }
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         std::cerr << "sph_omp: error: " << e.what() << "\n";
         return 2;
     }
+    control.checkpointInterval = 60.0 * checkpointMinutes;
     if (listCases) {
         for (const auto& c : sph::cases::registeredCases())
             std::cout << c.name << "  " << c.description << "\n";
@@ -121,7 +147,10 @@ int main(int argc, char** argv) {
         sph::cases::checkCaseOptions(info, o);
         sph::cases::CaseSetup setup = info.make(o);
         const std::string dir = output.empty() ? caseName : output;
-        sph::cases::runCase(setup, dir, std::cout);
+        sph::cases::runCase(setup, dir, std::cout, control);
+    } catch (const sph::cases::RunInterrupted& e) {
+        std::cerr << "sph_omp: " << e.what() << "\n";
+        return 130;
     } catch (const std::invalid_argument& e) {
         std::cerr << "sph_omp: error: " << e.what() << "\n";
         return 2;

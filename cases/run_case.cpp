@@ -1,6 +1,8 @@
 // The time loop of a run.
 #include "cases/run_case.hpp"
 
+#include "cases/run_checkpoint.hpp"
+
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
 #include "io/vtu_writer.hpp"
@@ -10,12 +12,15 @@
 #include "solver/simulation.hpp"
 
 #include <omp.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -31,9 +36,13 @@ double secondsSince(Clock::time_point t0) {
 // One progress line: rewritten in place on a terminal, plain lines every 10% otherwise.
 class Progress {
   public:
-    Progress(std::ostream& out, double endTime) : out_(out), endTime_(endTime), tty_(isatty(STDOUT_FILENO)) {}
+    // A resumed run starts at t0 after steps0 steps: the rate and the ETA count from there.
+    Progress(std::ostream& out, double endTime, double t0, long steps0)
+        : out_(out), endTime_(endTime), tty_(isatty(STDOUT_FILENO)), start_(fractionAt(t0)), steps0_(steps0) {
+        while (nextFraction_ <= start_) nextFraction_ += 0.1;
+    }
     void update(double t, long steps, double wall, bool force = false) {
-        const double fraction = endTime_ > 0 ? std::min(1.0, t / endTime_) : 1.0;
+        const double fraction = fractionAt(t);
         if (tty_) {
             if (!force && wall - lastWall_ < 0.5) return;
         } else if (!force && fraction < nextFraction_) {
@@ -41,8 +50,8 @@ class Progress {
         }
         lastWall_ = wall;
         while (nextFraction_ <= fraction) nextFraction_ += 0.1;
-        const double rate = wall > 0 ? steps / wall : 0.0;
-        const double eta = fraction > 0 ? wall * (1.0 - fraction) / fraction : 0.0;
+        const double rate = wall > 0 ? (steps - steps0_) / wall : 0.0;
+        const double eta = fraction > start_ ? wall * (1.0 - fraction) / (fraction - start_) : 0.0;
         std::ostringstream line;
         line << std::fixed << std::setprecision(4) << "t = " << t << " s  " << std::setprecision(1)
              << 100.0 * fraction << "%  step " << steps << "  " << rate << " steps/s  ETA "
@@ -57,11 +66,46 @@ class Progress {
     }
 
   private:
+    double fractionAt(double t) const { return endTime_ > 0 ? std::min(1.0, t / endTime_) : 1.0; }
     std::ostream& out_;
     double endTime_;
     bool tty_;
+    double start_;
+    long steps0_;
     double lastWall_ = -1.0;
     double nextFraction_ = 0.0;
+};
+
+volatile std::sig_atomic_t interruptRequested = 0;
+
+extern "C" void requestInterrupt(int) {
+    interruptRequested = 1;
+}
+
+// While it lives, SIGINT and SIGTERM ask the time loop to checkpoint and stop after the current step; a
+// second signal acts as usual (SA_RESETHAND), so a stuck run can still be killed.
+class InterruptGuard {
+  public:
+    InterruptGuard() {
+        interruptRequested = 0;
+        struct sigaction action {};
+        action.sa_handler = requestInterrupt;
+        sigemptyset(&action.sa_mask);
+        action.sa_flags = SA_RESETHAND;
+        sigaction(SIGINT, &action, &oldInt_);
+        sigaction(SIGTERM, &action, &oldTerm_);
+    }
+    ~InterruptGuard() {
+        sigaction(SIGINT, &oldInt_, nullptr);
+        sigaction(SIGTERM, &oldTerm_, nullptr);
+    }
+    InterruptGuard(const InterruptGuard&) = delete;
+    InterruptGuard& operator=(const InterruptGuard&) = delete;
+    bool requested() const { return interruptRequested != 0; }
+
+  private:
+    struct sigaction oldInt_ {};
+    struct sigaction oldTerm_ {};
 };
 
 // Stops the run on a failed health check: the last good state (the start of the failing step) goes into
@@ -117,62 +161,113 @@ std::string effectiveConfig(const CaseSetup& setup) {
     return out.str();
 }
 
-RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std::ostream& log) {
-    io::prepareOutputFolder(outputDir);
-    io::writeFileAtomically(outputDir / "config.toml", effectiveConfig(setup));
+RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std::ostream& log,
+                   const RunControl& control) {
+    const std::string config = effectiveConfig(setup);
+    const std::filesystem::path checkpointFile = outputDir / "checkpoint.bin";
+    std::optional<io::CheckpointReader> checkpoint;
+    ResumedRun resumed;
+    if (control.resume) {
+        checkpoint.emplace(checkpointFile);
+        resumed = readCheckpoint(*checkpoint, config);
+    } else {
+        io::prepareOutputFolder(outputDir);
+        io::writeFileAtomically(outputDir / "config.toml", config);
+    }
     io::FrameSeries frames(outputDir, setup.name, setup.outputFields, setup.extraFields);
-    io::CsvWriter diagnostics(outputDir / "diagnostics.csv",
-                              {"time_s", "step", "dt_s", "kinetic_energy_J_per_m", "max_density_deviation",
-                               "max_speed_m_per_s", "particles"});
-    for (auto& probe : setup.probes) probe->open(outputDir);
+    const std::filesystem::path diagnosticsFile = outputDir / "diagnostics.csv";
+    const std::vector<std::string> diagnosticsColumns{
+        "time_s",   "step", "dt_s", "kinetic_energy_J_per_m", "max_density_deviation", "max_speed_m_per_s",
+        "particles"};
+    auto diagnostics = control.resume
+                           ? io::CsvWriter(diagnosticsFile, diagnosticsColumns, resumed.diagnosticsBytes)
+                           : io::CsvWriter(diagnosticsFile, diagnosticsColumns);
+    if (control.resume) {
+        frames.resume(resumed.frameTimes);
+        for (auto& probe : setup.probes) probe->resume(outputDir, *checkpoint);
+    } else {
+        for (auto& probe : setup.probes) probe->open(outputDir);
+    }
 
-    Simulation sim(std::move(setup.particles), setup.settings, setup.motion);
+    Simulation sim(control.resume ? std::move(resumed.particles) : std::move(setup.particles), setup.settings,
+                   setup.motion, resumed.clock);
+    LoopState loop = resumed.loop;
     RunSummary summary;
     summary.particles = sim.particles().size();
     log << "sph_omp: case " << setup.name << ", " << summary.particles
         << " particles, dx = " << setup.settings.dx << " m, c0 = " << setup.settings.eos.c0
         << " m/s, end time " << setup.endTime << " s, " << omp_get_max_threads() << " threads, output "
         << outputDir.string() << "\n";
+    if (control.resume)
+        log << "resuming from " << checkpointFile.string() << " at t = " << sim.time() << " s, step "
+            << sim.stepCount() << " (" << loop.wallSeconds << " s of wall time before)\n";
 
     const auto start = Clock::now();
+    auto lastCheckpoint = start;
     auto writeOutput = [&] {
         const Diagnostics d = computeDiagnostics(sim.particles(), setup.settings.eos.rho0);
         const auto t0 = Clock::now();
         frames.write(sim.particles(), sim.time());
-        summary.outputSeconds += secondsSince(t0);
+        loop.outputSeconds += secondsSince(t0);
         diagnostics.writeRow({sim.time(), static_cast<double>(sim.stepCount()), sim.lastDt(), d.kineticEnergy,
                               d.maxDensityDeviation, d.maxSpeed, static_cast<double>(d.particleCount)});
     };
-    writeOutput();
-    Progress progress(log, setup.endTime);
-    double nextOutput = setup.outputInterval;
+    auto saveCheckpoint = [&] {
+        LoopState now = loop;
+        now.wallSeconds += secondsSince(start);
+        writeCheckpoint(checkpointFile, config, sim, now, frames, diagnostics, setup.probes);
+        lastCheckpoint = Clock::now();
+    };
+    if (!control.resume) {
+        writeOutput();
+        loop.nextOutput = setup.outputInterval;
+    }
+    Progress progress(log, setup.endTime, sim.time(), sim.stepCount());
     const double tolerance = 1e-9 * setup.endTime;
     const double dtFloor = timeStepFloor(setup.settings);
+    const InterruptGuard interrupts;
     while (sim.time() < setup.endTime - tolerance) {
         sim.step();
         const HealthReport health = checkHealth(sim.particles(), setup.settings, sim.lastDt(), dtFloor,
                                                 setup.bodyInterior, sim.time());
         if (!health.ok()) stopUnhealthy(sim, health, frames, outputDir);
-        summary.maxFluidOutside = std::max(summary.maxFluidOutside, health.fluidOutside);
+        loop.maxFluidOutside = std::max(loop.maxFluidOutside, health.fluidOutside);
         for (auto& probe : setup.probes) probe->sample(sim);
         const bool last = sim.time() >= setup.endTime - tolerance;
-        if (sim.time() >= nextOutput - tolerance || last) {
+        if (sim.time() >= loop.nextOutput - tolerance || last) {
             writeOutput();
-            while (nextOutput <= sim.time() + tolerance) nextOutput += setup.outputInterval;
+            while (loop.nextOutput <= sim.time() + tolerance) loop.nextOutput += setup.outputInterval;
+        }
+        const bool interrupted = interrupts.requested() || sim.stepCount() == control.interruptAfterStep;
+        if (!last && (interrupted || (control.checkpointInterval > 0 &&
+                                      secondsSince(lastCheckpoint) >= control.checkpointInterval)))
+            saveCheckpoint();
+        if (!last && interrupted) {
+            progress.done();
+            std::ostringstream msg;
+            msg << std::setprecision(6) << "run interrupted at t = " << sim.time() << " s, step "
+                << sim.stepCount() << ": its state is in " << checkpointFile.string()
+                << "; continue it with: sph_omp --resume " << outputDir.string();
+            throw RunInterrupted(msg.str());
         }
         progress.update(sim.time(), sim.stepCount(), secondsSince(start), last);
     }
     progress.done();
+    std::error_code ec;
+    std::filesystem::remove(checkpointFile, ec); // the run is complete: nothing to resume
     summary.steps = sim.stepCount();
     summary.frames = frames.framesWritten();
     summary.simulatedTime = sim.time();
-    summary.wallSeconds = secondsSince(start);
+    summary.wallSeconds = loop.wallSeconds + secondsSince(start);
+    summary.outputSeconds = loop.outputSeconds;
+    summary.maxFluidOutside = loop.maxFluidOutside;
 
     std::ostringstream lines;
     for (auto& probe : setup.probes) probe->finish(sim, lines);
     log << "summary: " << summary.particles << " particles, " << summary.steps << " steps, "
-        << std::setprecision(4) << summary.wallSeconds << " s wall (" << summary.outputSeconds
-        << " s output), " << std::setprecision(3)
+        << std::setprecision(4) << summary.wallSeconds << " s wall";
+    if (control.resume) log << " (" << loop.wallSeconds << " s before the resume)";
+    log << " (" << summary.outputSeconds << " s output), " << std::setprecision(3)
         << summary.particles * static_cast<double>(summary.steps) / summary.wallSeconds
         << " particle-steps/s, " << summary.frames << " frames";
     if (summary.maxFluidOutside > 0)

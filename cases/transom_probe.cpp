@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
 
 namespace sph::cases {
 
@@ -23,19 +24,50 @@ TransomProbe::TransomProbe(const TransomParams& p, const TransomLayout& layout, 
     for (int k = 0; k < n; ++k) xi_.push_back(k * spacing);
 }
 
-void TransomProbe::open(const std::filesystem::path& dir) {
-    dir_ = dir;
+std::vector<std::string> TransomProbe::csvColumns() const {
     std::vector<std::string> columns{"t_s", "transom_x_m", "wetted_height_m", "fluid_in_body"};
     for (double xi : xi_) {
         std::ostringstream name;
         name << "eta_xi" << xi / layout_.T << "T";
         columns.push_back(name.str());
     }
-    csv_ = std::make_unique<io::CsvWriter>(dir / "eta.csv", columns);
+    return columns;
+}
+
+void TransomProbe::open(const std::filesystem::path& dir) {
+    dir_ = dir;
+    csv_ = std::make_unique<io::CsvWriter>(dir / "eta.csv", csvColumns());
     matrix_.open(dir / "eta_xt.dat");
     matrix_ << xi_.size();
     for (double xi : xi_) matrix_ << ' ' << xi / layout_.lambda0;
     matrix_ << '\n';
+}
+
+void TransomProbe::save(io::CheckpointWriter& out) {
+    out.put(std::string("transom probe"));
+    out.put(nextSample_);
+    out.put(results_.maxFluidInBody);
+    out.put<std::uint64_t>(window_.size());
+    for (const std::vector<double>& eta : window_) out.put(eta);
+    out.put(windowWetted_);
+    out.put(csv_->bytes());
+    matrix_.flush();
+    out.put(static_cast<std::uintmax_t>(matrix_.tellp()));
+}
+
+void TransomProbe::resume(const std::filesystem::path& dir, io::CheckpointReader& in) {
+    dir_ = dir;
+    in.expect("transom probe");
+    nextSample_ = in.get<double>();
+    results_.maxFluidInBody = in.get<int>();
+    window_.resize(in.getCount(sizeof(std::uint64_t)));
+    for (std::vector<double>& eta : window_) in.get(eta);
+    in.get(windowWetted_);
+    csv_ = std::make_unique<io::CsvWriter>(dir / "eta.csv", csvColumns(), in.get<std::uintmax_t>());
+    io::truncateForResume(dir / "eta_xt.dat", in.get<std::uintmax_t>());
+    matrix_.open(dir / "eta_xt.dat", std::ios::in | std::ios::out); // tellp is the size, as in CsvWriter
+    matrix_.seekp(0, std::ios::end);
+    if (!matrix_) throw std::runtime_error("cannot append to " + (dir / "eta_xt.dat").string());
 }
 
 double TransomProbe::wettedHeight(const std::vector<Vec>& fluid, double xt) const {

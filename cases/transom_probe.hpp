@@ -37,10 +37,13 @@ class TransomProbe : public Probe {
     void open(const std::filesystem::path& dir) override;
     void sample(const Simulation& sim) override;
     void finish(const Simulation& sim, std::ostream& summary) override;
+    void save(io::CheckpointWriter& out) override;
+    void resume(const std::filesystem::path& dir, io::CheckpointReader& in) override;
     const TransomResults& results() const { return results_; }
 
   private:
     double wettedHeight(const std::vector<Vec>& fluid, double xt) const;
+    std::vector<std::string> csvColumns() const;
 
     TransomParams p_;
     TransomLayout layout_;

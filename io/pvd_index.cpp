@@ -10,6 +10,15 @@ namespace sph::io {
 
 void PvdIndex::addFrame(double time, const std::string& relativeFile) {
     entries_.push_back({time, relativeFile});
+    write();
+}
+
+void PvdIndex::restore(std::vector<Entry> entries) {
+    entries_ = std::move(entries);
+    write();
+}
+
+void PvdIndex::write() const {
     std::ostringstream xml;
     xml << "<?xml version=\"1.0\"?>\n"
         << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n";

@@ -18,6 +18,13 @@
 namespace sph::io {
 namespace {
 
+// The k-th frame's file, relative to the output folder.
+std::string frameFile(int k) {
+    char file[64];
+    std::snprintf(file, sizeof file, "frames/frame_%05d.vtu", k);
+    return file;
+}
+
 template <class Array, class Get>
 void addPointArray(vtkUnstructuredGrid* grid, const char* name, int components, vtkIdType n, Get get) {
     vtkNew<Array> array;
@@ -137,13 +144,25 @@ FrameSeries::FrameSeries(const std::filesystem::path& outputDir, const std::stri
 }
 
 std::filesystem::path FrameSeries::write(const ParticleSet& ps, double t) {
-    char file[64];
-    std::snprintf(file, sizeof file, "frames/frame_%05d.vtu", frames_);
+    const std::string file = frameFile(frames_);
     const std::filesystem::path path = dir_ / file;
     writeVtu(path, ps, fields_, extras_, t);
     pvd_.addFrame(t, file);
     ++frames_;
     return path;
+}
+
+std::vector<double> FrameSeries::frameTimes() const {
+    std::vector<double> times;
+    for (const PvdIndex::Entry& e : pvd_.entries()) times.push_back(e.time);
+    return times;
+}
+
+void FrameSeries::resume(const std::vector<double>& times) {
+    std::vector<PvdIndex::Entry> entries;
+    for (size_t k = 0; k < times.size(); ++k) entries.push_back({times[k], frameFile(static_cast<int>(k))});
+    pvd_.restore(std::move(entries));
+    frames_ = static_cast<int>(times.size());
 }
 
 } // namespace sph::io

@@ -34,6 +34,10 @@ class FrameSeries {
     std::filesystem::path write(const ParticleSet& ps, double t);
     const std::filesystem::path& pvdPath() const { return pvd_.path(); }
     int framesWritten() const { return frames_; }
+    // The times of the frames written so far [s], and the series cut back to the given frames (a
+    // resumed run rewrites the frames after them).
+    std::vector<double> frameTimes() const;
+    void resume(const std::vector<double>& times);
 
   private:
     std::filesystem::path dir_;

@@ -17,16 +17,17 @@ constexpr Real kSkinOverH = 0.1;
 } // namespace
 
 Simulation::Simulation(ParticleSet particles, const SolverSettings& settings,
-                       std::optional<PrescribedMotion> motion)
+                       std::optional<PrescribedMotion> motion, SimulationClock clock)
     : ps_(std::move(particles)), settings_(settings), motion_(std::move(motion)), kernel_(settings.h()),
-      rates_(selectRatesFunction(settings)), skin_(kSkinOverH * settings.h()) {
+      rates_(selectRatesFunction(settings)), skin_(kSkinOverH * settings.h()), time_(clock.time),
+      dt_(clock.dt), steps_(clock.steps) {
     params_.h = settings.h();
     params_.eta2 = 0.01 * params_.h * params_.h;
     params_.alpha = settings.alpha;
     params_.alphaBoundary = settings.alpha * settings.boundaryViscosity;
     params_.eps = settings.eps;
     rebuildGrid(false);
-    updateDerived(0.0);
+    updateDerived(time_);
 }
 
 Vec Simulation::gravityAt(Real t) const {

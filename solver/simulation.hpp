@@ -14,10 +14,17 @@
 
 namespace sph {
 
+// Where a run is in time: a fresh run starts at zero; a resumed one at its checkpoint's.
+struct SimulationClock {
+    Real time = 0.0; // [s]
+    Real dt = 0.0;   // the last step's [s]
+    long steps = 0;
+};
+
 class Simulation {
   public:
     Simulation(ParticleSet particles, const SolverSettings& settings,
-               std::optional<PrescribedMotion> motion = std::nullopt);
+               std::optional<PrescribedMotion> motion = std::nullopt, SimulationClock clock = {});
 
     // Advances one time step (paper eqs. 13-15, the SPHysics predictor-corrector):
     //  1. rebuild the cell grid and reorder every field; save the state at t^n;
@@ -38,6 +45,7 @@ class Simulation {
     Real time() const { return time_; }
     Real lastDt() const { return dt_; }
     long stepCount() const { return steps_; }
+    SimulationClock clock() const { return {time_, dt_, steps_}; }
     long gridBuilds() const { return gridBuilds_; }
     // Seconds per phase of the steps so far (and of evaluateRates calls).
     const StepProfile& profile() const { return profile_; }

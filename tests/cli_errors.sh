@@ -65,6 +65,28 @@ if [ "$rc" -ne 1 ] || [ "$(printf '%s\n' "$err" | wc -l)" -ne 1 ] || ! printf '%
 else
     echo "ok: unstable run -> $err"
 fi
+# --resume: only with a run folder, and without options of its own.
+expect_error "no .*config.toml" --resume "$tmp/no_such_run"
+expect_error "do not give --alpha" --resume "$tmp/run1" --alpha 0.1
+expect_error "no checkpoint" --resume "$tmp/run1"
+# Ctrl-C (SIGINT) writes a checkpoint and stops with exit 130; --resume finishes the run, and its
+# diagnostics are those of the same run made without the interruption.
+long=(--case dam_break --resolution 20 --end-time 0.2 --output-interval 0.05)
+(cd "$tmp" && "$exe" "${long[@]}" --output through >/dev/null 2>&1)
+(cd "$tmp" && exec "$exe" "${long[@]}" --output stopped >/dev/null 2>"$tmp/stopped.err") &
+pid=$!
+sleep 1
+kill -INT $pid
+wait $pid; rc=$?
+if [ "$rc" -ne 130 ] || ! grep -q "sph_omp --resume stopped" "$tmp/stopped.err" || [ ! -f "$tmp/stopped/checkpoint.bin" ]; then
+    echo "FAIL: SIGINT gave rc $rc, '$(cat "$tmp/stopped.err")'"; fail=1
+elif ! (cd "$tmp" && "$exe" --resume stopped >/dev/null); then
+    echo "FAIL: --resume stopped failed"; fail=1
+elif ! cmp -s "$tmp/through/diagnostics.csv" "$tmp/stopped/diagnostics.csv"; then
+    echo "FAIL: the resumed run's diagnostics.csv differs from the uninterrupted run's"; fail=1
+else
+    echo "ok: SIGINT -> rc 130, $(cat "$tmp/stopped.err"); --resume reproduces the run"
+fi
 "$exe" --help | grep -q -- "--resolution" || { echo "FAIL: --help lacks --resolution"; fail=1; }
 "$exe" --list-cases | grep -q "dam_break" || { echo "FAIL: --list-cases lacks dam_break"; fail=1; }
 exit $fail

@@ -1,4 +1,5 @@
 // Unit tests of the output: a VTU frame and the .pvd index read back through VTK.
+#include "io/checkpoint.hpp"
 #include "io/csv_writer.hpp"
 #include "io/vtu_writer.hpp"
 
@@ -14,6 +15,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 using namespace sph;
 namespace fs = std::filesystem;
@@ -73,4 +75,69 @@ TEST(Output, CsvRejectsARowOfTheWrongWidth) {
     std::getline(in, row);
     EXPECT_EQ(header, "a,b");
     EXPECT_EQ(row, "1,2");
+}
+
+TEST(Checkpoint, ValuesRoundTripInOrder) {
+    const fs::path file = fs::temp_directory_path() / "sph_omp_checkpoint_values.bin";
+    io::CheckpointWriter out;
+    out.put(std::string("section"));
+    out.put(3.25);
+    out.put<long>(-7);
+    out.put(std::vector<int>{1, 2, 3});
+    out.put(std::vector<Vec>{Vec(0.5, -1.5), Vec(2.0, 1e-300)});
+    out.put(std::vector<double>{});
+    out.save(file);
+    io::CheckpointReader in(file);
+    in.expect("section");
+    EXPECT_EQ(in.get<double>(), 3.25);
+    EXPECT_EQ(in.get<long>(), -7);
+    std::vector<int> ints;
+    in.get(ints);
+    EXPECT_EQ(ints, (std::vector<int>{1, 2, 3}));
+    std::vector<Vec> vecs;
+    in.get(vecs);
+    ASSERT_EQ(vecs.size(), 2u);
+    EXPECT_EQ(vecs[0], Vec(0.5, -1.5));
+    EXPECT_EQ(vecs[1], Vec(2.0, 1e-300));
+    std::vector<double> empty{1.0};
+    in.get(empty);
+    EXPECT_TRUE(empty.empty());
+    EXPECT_THROW(in.get<double>(), std::runtime_error); // past the end
+}
+
+TEST(Checkpoint, WrongSectionOrForeignFileIsReported) {
+    const fs::path file = fs::temp_directory_path() / "sph_omp_checkpoint_foreign.bin";
+    io::CheckpointWriter out;
+    out.put(std::string("clock"));
+    out.save(file);
+    io::CheckpointReader in(file);
+    try {
+        in.expect("position");
+        FAIL() << "no error for the wrong section";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("expected 'position', found 'clock'"), std::string::npos)
+            << e.what();
+    }
+    std::ofstream(file) << "time,x\n0,1\n";
+    EXPECT_THROW(io::CheckpointReader{file}, std::runtime_error);
+}
+
+TEST(Output, CsvResumesWhereTheCheckpointLeftIt) {
+    const fs::path file = fs::temp_directory_path() / "sph_omp_csv_resume.csv";
+    std::uintmax_t atCheckpoint = 0;
+    {
+        io::CsvWriter csv(file, {"t", "x"});
+        csv.writeRow({0.0, 1.0});
+        atCheckpoint = csv.bytes();
+        csv.writeRow({1.0, 2.0}); // written after the checkpoint, before the interruption
+    }
+    {
+        io::CsvWriter csv(file, {"t", "x"}, atCheckpoint);
+        EXPECT_EQ(csv.bytes(), atCheckpoint);
+        csv.writeRow({1.0, 3.0});
+    }
+    std::ifstream in(file);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text, "t,x\n0,1\n1,3\n");
+    EXPECT_THROW(io::CsvWriter(file, {"t", "x"}, 1000), std::runtime_error); // shorter than recorded
 }
