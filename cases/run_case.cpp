@@ -38,9 +38,8 @@ class Progress {
   public:
     // A resumed run starts at t0 after steps0 steps: the rate and the ETA count from there.
     Progress(std::ostream& out, double endTime, double t0, long steps0)
-        : out_(out), endTime_(endTime), tty_(isatty(STDOUT_FILENO)), start_(fractionAt(t0)), steps0_(steps0) {
-        while (nextFraction_ <= start_) nextFraction_ += 0.1;
-    }
+        : out_(out), endTime_(endTime), tty_(isatty(STDOUT_FILENO)), start_(fractionAt(t0)), steps0_(steps0),
+          nextFraction_(start_) {}
     void update(double t, long steps, double wall, bool force = false) {
         const double fraction = fractionAt(t);
         if (tty_) {
@@ -201,6 +200,7 @@ RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std
     if (control.resume)
         log << "resuming from " << checkpointFile.string() << " at t = " << sim.time() << " s, step "
             << sim.stepCount() << " (" << loop.wallSeconds << " s of wall time before)\n";
+    log << std::flush;
 
     const auto start = Clock::now();
     auto lastCheckpoint = start;
