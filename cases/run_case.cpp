@@ -20,7 +20,6 @@
 #include <csignal>
 #include <cstdio>
 #include <iomanip>
-#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -160,33 +159,61 @@ std::string effectiveConfig(const CaseSetup& setup) {
     return out.str();
 }
 
-RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std::ostream& log,
-                   const RunControl& control) {
-    const std::string config = effectiveConfig(setup);
-    const std::filesystem::path checkpointFile = outputDir / "checkpoint.bin";
-    std::optional<io::CheckpointReader> checkpoint;
-    ResumedRun resumed;
-    if (control.resume) {
-        checkpoint.emplace(checkpointFile);
-        resumed = readCheckpoint(*checkpoint, config);
-    } else {
-        io::prepareOutputFolder(outputDir);
-        io::writeFileAtomically(outputDir / "config.toml", config);
-    }
-    io::FrameSeries frames(outputDir, setup.name, setup.outputFields, setup.extraFields);
+namespace {
+
+// The summary line; wallBefore >= 0 for a resumed run: the wall time of its earlier processes [s].
+void logSummary(std::ostream& log, const RunSummary& summary, double wallBefore) {
+    log << "summary: " << summary.particles << " particles, " << summary.steps << " steps, "
+        << std::setprecision(4) << summary.wallSeconds << " s wall";
+    if (wallBefore >= 0.0) log << " (" << wallBefore << " s before the resume)";
+    log << " (" << summary.outputSeconds << " s output), " << std::setprecision(3)
+        << summary.particles * static_cast<double>(summary.steps) / summary.wallSeconds
+        << " particle-steps/s, " << summary.frames << " frames";
+    if (summary.maxFluidOutside > 0)
+        log << "; fluid particles outside the domain: up to " << summary.maxFluidOutside
+            << " (kept, in the edge cells of the grid)";
+    log << "\n";
+}
+
+// The run's frames and diagnostics, opened fresh (with config.toml and the probes' files) or, resuming,
+// where the checkpoint left them (the particles and clock to continue from go into `resumed`).
+struct RunOutputs {
+    io::FrameSeries frames;
+    io::CsvWriter diagnostics;
+};
+
+RunOutputs openOutputs(CaseSetup& setup, const std::filesystem::path& outputDir, const std::string& config,
+                       bool resume, ResumedRun& resumed) {
     const std::filesystem::path diagnosticsFile = outputDir / "diagnostics.csv";
     const std::vector<std::string> diagnosticsColumns{
         "time_s",   "step", "dt_s", "kinetic_energy_J_per_m", "max_density_deviation", "max_speed_m_per_s",
         "particles"};
-    auto diagnostics = control.resume
-                           ? io::CsvWriter(diagnosticsFile, diagnosticsColumns, resumed.diagnosticsBytes)
-                           : io::CsvWriter(diagnosticsFile, diagnosticsColumns);
-    if (control.resume) {
-        frames.resume(resumed.frameTimes);
-        for (auto& probe : setup.probes) probe->resume(outputDir, *checkpoint);
-    } else {
+    if (!resume) {
+        io::prepareOutputFolder(outputDir);
+        io::writeFileAtomically(outputDir / "config.toml", config);
         for (auto& probe : setup.probes) probe->open(outputDir);
+        return {io::FrameSeries(outputDir, setup.name, setup.outputFields, setup.extraFields),
+                io::CsvWriter(diagnosticsFile, diagnosticsColumns)};
     }
+    io::CheckpointReader checkpoint(outputDir / "checkpoint.bin");
+    resumed = readCheckpoint(checkpoint, config);
+    for (auto& probe : setup.probes) probe->resume(outputDir, checkpoint);
+    RunOutputs out{io::FrameSeries(outputDir, setup.name, setup.outputFields, setup.extraFields),
+                   io::CsvWriter(diagnosticsFile, diagnosticsColumns, resumed.diagnosticsBytes)};
+    out.frames.resume(resumed.frameTimes);
+    return out;
+}
+
+} // namespace
+
+RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std::ostream& log,
+                   const RunControl& control) {
+    const std::string config = effectiveConfig(setup);
+    const std::filesystem::path checkpointFile = outputDir / "checkpoint.bin";
+    ResumedRun resumed;
+    RunOutputs outputs = openOutputs(setup, outputDir, config, control.resume, resumed);
+    io::FrameSeries& frames = outputs.frames;
+    io::CsvWriter& diagnostics = outputs.diagnostics;
 
     Simulation sim(control.resume ? std::move(resumed.particles) : std::move(setup.particles), setup.settings,
                    setup.motion, resumed.clock);
@@ -264,16 +291,8 @@ RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std
 
     std::ostringstream lines;
     for (auto& probe : setup.probes) probe->finish(sim, lines);
-    log << "summary: " << summary.particles << " particles, " << summary.steps << " steps, "
-        << std::setprecision(4) << summary.wallSeconds << " s wall";
-    if (control.resume) log << " (" << loop.wallSeconds << " s before the resume)";
-    log << " (" << summary.outputSeconds << " s output), " << std::setprecision(3)
-        << summary.particles * static_cast<double>(summary.steps) / summary.wallSeconds
-        << " particle-steps/s, " << summary.frames << " frames";
-    if (summary.maxFluidOutside > 0)
-        log << "; fluid particles outside the domain: up to " << summary.maxFluidOutside
-            << " (kept, in the edge cells of the grid)";
-    log << "\n" << lines.str() << "output: " << frames.pvdPath().string() << "\n";
+    logSummary(log, summary, control.resume ? loop.wallSeconds : -1.0);
+    log << lines.str() << "output: " << frames.pvdPath().string() << "\n";
     return summary;
 }
 
