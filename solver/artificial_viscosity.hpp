@@ -8,14 +8,14 @@ namespace sph {
 // Pi_ab = -alpha cbar_ab mu_ab / rhobar_ab if v_ab . r_ab < 0, else 0;
 // mu_ab = h v_ab . r_ab / (r_ab^2 + eta^2), eta^2 = 0.01 h^2   (paper eqs. 10-11, Monaghan 1992).
 // With scaledAtWalls the coefficient against a wall or body particle b is alphaBoundary = alpha times
-// the boundary factor (DualSPHysics' ViscoBoundFactor; 0 = free slip), at the price of reading b's type
-// (which keeps the pair loop from vectorising: the scheme uses it only when the factor is not 1).
+// the boundary factor (DualSPHysics' ViscoBoundFactor; 0 = free slip), at the price of reading b's wall
+// flag (one more field per neighbour: the scheme uses it only when the factor is not 1).
 // mu_ab comes precomputed with the pair (its sign is that of v_ab . r_ab).
 template <bool scaledAtWalls> struct MonaghanViscosity {
     static Real pi(const RateInputs& in, const PairContext& q) {
         const Real cbar = 0.5 * (in.ps.c[q.a] + in.ps.c[q.b]);
         Real alpha = in.prm.alpha;
-        if constexpr (scaledAtWalls) alpha = in.ps.isFluid(q.b) ? in.prm.alpha : in.prm.alphaBoundary;
+        if constexpr (scaledAtWalls) alpha = in.ps.wall[q.b] != 0.0 ? in.prm.alphaBoundary : in.prm.alpha;
         return q.mu < 0.0 ? -alpha * cbar * q.mu * q.rhobarInv : 0.0;
     }
 };

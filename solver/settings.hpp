@@ -31,8 +31,8 @@ struct SolverSettings {
     Real gravityRampTime = 0.0;    // gravity ramps in as (1 - cos(pi t / T)) / 2 over T [s]; 0 = at once
     BoundaryModel boundary = BoundaryModel::Dynamic;
     Real densityBand = 0.3; // the health monitor stops a run whose fluid leaves rho0 (1 +- band) [-]
-    bool boundaryDensityFloor =
-        true; // dynamic boundary: rho >= rho0 and pair pressure term >= 0 (a wall never pulls)
+    // Dynamic boundary: rho >= rho0, and the pair pressure term against a wall >= 0 (a wall never pulls).
+    bool boundaryDensityFloor = true;
     neighbors::Box domain{Vec::Zero(), Vec::Ones()}; // box of the neighbour grid [m]
 
     Real h() const { return hOverDx * dx; }

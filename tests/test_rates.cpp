@@ -158,6 +158,31 @@ TEST(Rates, FlooredWallNeverPullsAFluidParticleInTension) {
     EXPECT_EQ(accelerationOfFluid(ParticleType::Wall, 1010.0, true), push);
 }
 
+// A fluid particle approaching a wall particle at rho0 (no pressure): the only force is the artificial
+// viscosity, whose coefficient against walls is alpha times --boundary-viscosity: none at 0 (free slip),
+// half at 0.5, all at 1; between two fluid particles the factor does not apply.
+TEST(Rates, BoundaryViscosityScalesTheViscosityAgainstWallsOnly) {
+    const Real dx = 0.01;
+    auto decelerationOfFluid = [&](ParticleType other, Real factor) {
+        ParticleSet ps;
+        ps.add(Vec(0.0, 0.0), Vec(1.0, 0.0), 1000.0, 1000.0 * dx * dx, ParticleType::Fluid);
+        ps.add(Vec(dx, 0.0), Vec::Zero(), 1000.0, 1000.0 * dx * dx, other);
+        SolverSettings s = freeSettings(dx);
+        s.alpha = 0.1;
+        s.boundaryViscosity = factor;
+        Simulation sim(ps, s);
+        sim.evaluateRates(0.0);
+        return -sim.particles().dvdt[indexOfId(sim.particles(), 0)].x();
+    };
+    const Real full = decelerationOfFluid(ParticleType::Wall, 1.0);
+    ASSERT_GT(full, 0.0);
+    EXPECT_EQ(decelerationOfFluid(ParticleType::Wall, 0.0), 0.0);
+    EXPECT_NEAR(decelerationOfFluid(ParticleType::Body, 0.5), 0.5 * full, 1e-12 * full);
+    EXPECT_NEAR(decelerationOfFluid(ParticleType::Fluid, 0.0), decelerationOfFluid(ParticleType::Fluid, 1.0),
+                1e-12 * full);
+    EXPECT_GT(decelerationOfFluid(ParticleType::Fluid, 0.0), 0.0);
+}
+
 TEST(Rates, TwoParticlesAtOnePointGiveFiniteRates) {
     const Real dx = 0.01;
     ParticleSet ps = lattice(6, dx, 1000.0, 0.2);
