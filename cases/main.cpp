@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
     std::string resolution;
     app.add_option("--resolution", resolution,
                    "Particles across the case's reference length (see the case list) [-], or 'paper' for the "
-                   "transom; default: the case's");
+                   "transom (about 480,000 particles, with --boundary combined unless given); default: the "
+                   "case's");
     app.add_option("--froude", o.froude,
                    "Transom: draft Froude number Fn_T = U / sqrt(g T) [-]; default 2.5");
     app.add_option("--draft", o.draft, "Transom: draft T [m]; default 1");
@@ -70,18 +71,20 @@ int main(int argc, char** argv) {
         ->transform(CLI::CheckedTransformer(viscosityNames, CLI::ignore_case));
     const std::map<std::string, sph::BoundaryModel> boundaryNames{
         {"dynamic", sph::BoundaryModel::Dynamic},
-        {"extrapolated", sph::BoundaryModel::PressureExtrapolation}};
-    app.add_option("--boundary", o.boundary,
-                   "Wall/body pressure: dynamic (the paper's dynamic boundary particles: density by "
-                   "continuity, kept >= rho0) or "
-                   "extrapolated (from the fluid, Adami et al. 2012); default: the case's")
+        {"extrapolated", sph::BoundaryModel::PressureExtrapolation},
+        {"combined", sph::BoundaryModel::Combined}};
+    app.add_option(
+           "--boundary", o.boundary,
+           "Wall/body pressure: dynamic (the paper's dynamic boundary particles: density by "
+           "continuity), extrapolated (from the fluid, Adami et al. 2012) or combined (dynamic, raised "
+           "to the extrapolated pressure where that is higher); default: the case's")
         ->transform(CLI::CheckedTransformer(boundaryNames, CLI::ignore_case));
     const std::map<std::string, bool> onOff{{"on", true}, {"off", false}};
-    app.add_option("--boundary-floor", o.boundaryFloor,
-                   "Dynamic boundary: on keeps a wall/body particle's density >= rho0 and the fluid's pair "
-                   "pressure term against it >= 0 (a wall never pulls, not even fluid in tension), off lets "
-                   "it follow continuity below rho0 (a wall holds suction); "
-                   "default: the case's")
+    app.add_option(
+           "--boundary-floor", o.boundaryFloor,
+           "on: a wall never pulls: a wall/body particle's pressure >= 0 (its density >= rho0) and the "
+           "fluid's pair pressure term against it >= 0, not even fluid in tension; off: a wall holds "
+           "suction; default: the case's")
         ->transform(CLI::CheckedTransformer(onOff, CLI::ignore_case));
     app.add_option("--density-band", o.densityBand,
                    "Health monitor: stop when a fluid density leaves rho0 (1 +- band) [-]; default 0.3");

@@ -148,6 +148,10 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     s.domain = {Vec(-margin, -L.depth - margin), Vec(L.tankLength + margin, wallTop + 3.0 * L.T)};
     setup.endTime = L.endTime;
     setup.outputInterval = p.outputInterval * L.T / L.U;
+    // At the paper's resolution the dynamic boundary lets fluid in at the stem (Fn_T = 2.5, t = 1.49 s:
+    // the stem's particles, which the flow runs past, stay at 0 beside fluid at the stagnation
+    // pressure); the combined boundary carries that pressure (README, "The transom stern").
+    if (o.paperResolution) s.boundary = BoundaryModel::Combined;
     applyCommonOverrides(o, setup);
 
     const TaitEos eos = s.eos;
@@ -191,7 +195,8 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
 namespace {
 
 CaseInfo transomInfo(const std::string& name, const std::string& description, double froude) {
-    CaseInfo info{name, description, "particles across the draft T, or 'paper' (about 480,000 particles)",
+    CaseInfo info{name, description,
+                  "particles across the draft T, or 'paper' (about 480,000 particles, combined boundary)",
                   [name, froude](const RunOverrides& o) {
                       TransomParams p;
                       p.froude = froude;

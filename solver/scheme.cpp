@@ -14,18 +14,26 @@ namespace sph {
 namespace {
 
 // How the fluid meets wall and body particles.
+// Floored: the wall's pressure >= 0 and the pair pressure term against a wall >= 0 (it only pushes);
+// otherwise walls hold suction and the pair term is the paper's symmetric one.
 enum class WallCoupling {
-    DynamicFloored, // dynamic boundary, density >= rho0: the pair pressure term against a wall only pushes
-    Dynamic,        // dynamic boundary without the floor: walls hold suction, the paper's symmetric term
-    Extrapolated,   // pressure extrapolated from the fluid: holds suction, the paper's symmetric term
+    DynamicFloored,      // dynamic boundary (continuity), density >= rho0
+    Dynamic,             // dynamic boundary, no floor
+    ExtrapolatedFloored, // pressure extrapolated from the fluid, >= 0
+    Extrapolated,        // pressure extrapolated from the fluid, no floor
 };
+
+constexpr bool wallsOnlyPush(WallCoupling c) {
+    return c == WallCoupling::DynamicFloored || c == WallCoupling::ExtrapolatedFloored;
+}
 
 // Boundary particles: continuity with the dynamic boundary; nothing with the extrapolated wall pressure,
 // whose pass sets their pressure before the rates.
 template <class Viscosity, bool withXsph, WallCoupling coupling> RatesFunction ratesFor() {
-    constexpr bool dynamicBoundary = coupling != WallCoupling::Extrapolated;
+    constexpr bool dynamicBoundary =
+        coupling == WallCoupling::DynamicFloored || coupling == WallCoupling::Dynamic;
     using BoundaryTerms = std::conditional_t<dynamicBoundary, TermList<Continuity>, TermList<>>;
-    using Pressure = Momentum<Viscosity, coupling == WallCoupling::DynamicFloored>;
+    using Pressure = Momentum<Viscosity, wallsOnlyPush(coupling)>;
     if constexpr (withXsph)
         return &computeRates<CubicSplineKernel, TermList<Continuity, Pressure, Xsph, SignalSpeed>,
                              BoundaryTerms>;
@@ -39,6 +47,8 @@ template <class Viscosity, bool withXsph> RatesFunction ratesFor(WallCoupling co
         return ratesFor<Viscosity, withXsph, WallCoupling::DynamicFloored>();
     case WallCoupling::Dynamic:
         return ratesFor<Viscosity, withXsph, WallCoupling::Dynamic>();
+    case WallCoupling::ExtrapolatedFloored:
+        return ratesFor<Viscosity, withXsph, WallCoupling::ExtrapolatedFloored>();
     case WallCoupling::Extrapolated:
         break;
     }
@@ -53,9 +63,10 @@ template <class Viscosity> RatesFunction ratesFor(bool withXsph, WallCoupling co
 
 RatesFunction selectRatesFunction(const SolverSettings& s) {
     const bool withXsph = s.eps != 0.0;
-    const WallCoupling coupling = s.boundary != BoundaryModel::Dynamic ? WallCoupling::Extrapolated
-                                  : s.boundaryDensityFloor             ? WallCoupling::DynamicFloored
-                                                                       : WallCoupling::Dynamic;
+    const bool dynamic = hasContinuity(s.boundary);
+    const WallCoupling coupling =
+        dynamic ? (s.boundaryDensityFloor ? WallCoupling::DynamicFloored : WallCoupling::Dynamic)
+                : (s.boundaryDensityFloor ? WallCoupling::ExtrapolatedFloored : WallCoupling::Extrapolated);
     switch (s.viscosity) {
     case ViscosityModel::None:
         return ratesFor<NoViscosity>(withXsph, coupling);
@@ -71,7 +82,15 @@ std::string toString(ViscosityModel v) {
 }
 
 std::string toString(BoundaryModel b) {
-    return b == BoundaryModel::Dynamic ? "dynamic" : "extrapolated";
+    switch (b) {
+    case BoundaryModel::Dynamic:
+        return "dynamic";
+    case BoundaryModel::PressureExtrapolation:
+        return "extrapolated";
+    case BoundaryModel::Combined:
+        break;
+    }
+    return "combined";
 }
 
 } // namespace sph

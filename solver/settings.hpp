@@ -14,8 +14,14 @@ enum class ViscosityModel { Artificial, None };
 // How wall and body particles get their pressure.
 enum class BoundaryModel {
     Dynamic,               // the paper's dynamic boundary particles (Crespo et al. 2007): continuity
-    PressureExtrapolation, // from the neighbouring fluid (Adami et al. 2012): holds suction, no floor
+    PressureExtrapolation, // from the neighbouring fluid (Adami et al. 2012)
+    Combined,              // dynamic, its pressure raised to the extrapolated one where that is higher
 };
+
+// Whether wall and body particles carry a density of their own, by continuity.
+inline bool hasContinuity(BoundaryModel b) {
+    return b != BoundaryModel::PressureExtrapolation;
+}
 
 struct SolverSettings {
     TaitEos eos;        // rho0 [kg/m^3], c0 [m/s], gamma [-]
@@ -31,7 +37,8 @@ struct SolverSettings {
     Real gravityRampTime = 0.0;    // gravity ramps in as (1 - cos(pi t / T)) / 2 over T [s]; 0 = at once
     BoundaryModel boundary = BoundaryModel::Dynamic;
     Real densityBand = 0.3; // the health monitor stops a run whose fluid leaves rho0 (1 +- band) [-]
-    // Dynamic boundary: rho >= rho0, and the pair pressure term against a wall >= 0 (a wall never pulls).
+    // A wall never pulls: its pressure >= 0 (the dynamic boundary's density >= rho0, the extrapolated
+    // pressure >= 0) and the pair pressure term against it >= 0. Off: walls hold suction.
     bool boundaryDensityFloor = true;
     neighbors::Box domain{Vec::Zero(), Vec::Ones()}; // box of the neighbour grid [m]
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace sph {
 namespace {
@@ -64,10 +65,15 @@ void Simulation::updateDerived(Real t) {
 
 void Simulation::evaluateRates(Real t) {
     params_.gravity = gravityAt(t);
+    const Vec bodyAcceleration = motion_ ? motion_->acceleration(t) : Vec::Zero();
     if (settings_.boundary == BoundaryModel::PressureExtrapolation) {
         const PhaseTimer timer(profile_.wallPressure);
-        extrapolateWallPressure(ps_, grid_, kernel_, settings_.eos, params_.gravity,
-                                motion_ ? motion_->acceleration(t) : Vec::Zero());
+        const Real pMin = settings_.boundaryDensityFloor ? 0.0 : -std::numeric_limits<Real>::infinity();
+        extrapolateWallPressure(ps_, grid_, kernel_, settings_.eos, params_.gravity, bodyAcceleration, pMin);
+    } else if (settings_.boundary == BoundaryModel::Combined) {
+        const PhaseTimer timer(profile_.wallPressure);
+        raiseWallPressureToExtrapolated(ps_, grid_, kernel_, settings_.eos, params_.gravity,
+                                        bodyAcceleration);
     }
     const PhaseTimer timer(profile_.rates);
     rates_(ps_, grid_, kernel_, params_);
@@ -84,7 +90,7 @@ void Simulation::saveStepStart() {
 void Simulation::advance(Real dt) {
     const PhaseTimer timer(profile_.integration);
     const int n = ps_.size();
-    const bool dynamic = settings_.boundary == BoundaryModel::Dynamic;
+    const bool dynamic = hasContinuity(settings_.boundary);
     const Real rhoFloor = dynamic && settings_.boundaryDensityFloor ? settings_.eos.rho0 : 0.0;
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a) {

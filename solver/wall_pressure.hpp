@@ -10,12 +10,23 @@ namespace sph {
 
 // For every wall or body particle w with fluid neighbours f:
 //   p_w = [ sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf ] / sum_f W_wf,   r_wf = r_w - r_f,
-// a_w the particle's acceleration (zero for walls, bodyAcceleration for bodies), bounded below by -B/2;
-// then rho_w from the inverse equation of state, c_w and P_w / rho_w^2. Unlike the dynamic boundary,
-// the wall's pressure follows the fluid's, suction included: a wall neither pushes nor pulls a fluid at
-// uniform pressure. A boundary particle without fluid neighbours takes p = 0 and rho = rho0.
+// a_w the particle's acceleration (zero for walls, bodyAcceleration for bodies), bounded below by
+// max(pMin, -B/2); then rho_w from the inverse equation of state, c_w and P_w / rho_w^2. Unlike the
+// dynamic boundary, the wall's pressure follows the fluid's: with pMin <= -B/2 suction included (a wall
+// neither pushes nor pulls a fluid at uniform pressure), with pMin = 0 (the floored walls) it carries the
+// fluid's compression but no suction. A boundary particle without fluid neighbours takes p = 0 and
+// rho = rho0.
 void extrapolateWallPressure(ParticleSet& ps, const neighbors::CellGrid& grid,
                              const CubicSplineKernel& kernel, const TaitEos& eos, const Vec& gravity,
-                             const Vec& bodyAcceleration);
+                             const Vec& bodyAcceleration, Real pMin);
+
+// The combined boundary: a dynamic boundary particle's pressure (from its own density, by continuity)
+// raised to the extrapolated p_w above where that is higher, so that a wall or body particle the flow
+// runs past (at a convex corner, e.g. the transom body's stem) still carries the stagnation pressure of
+// the fluid around it. Its density, the continuity state, is left as it is; c_w and P_w / rho_w^2 follow
+// the raised pressure. Particles without fluid neighbours keep their pressure.
+void raiseWallPressureToExtrapolated(ParticleSet& ps, const neighbors::CellGrid& grid,
+                                     const CubicSplineKernel& kernel, const TaitEos& eos, const Vec& gravity,
+                                     const Vec& bodyAcceleration);
 
 } // namespace sph

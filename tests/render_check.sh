@@ -16,9 +16,20 @@ mkdir -p "$out"
 "$exe" --case transom_fn2.5 --resolution 2 --end-time 4 --output-interval 1 --output "$out/run" > "$out/run.log" 2>&1 ||
     { echo "render_check: the transom run failed:"; tail -3 "$out/run.log"; exit 1; }
 lambda0=$(awk 'BEGIN { print 2 * 3.14159265358979 * 2.5 * 2.5 }')
-PYTHONPATH="$modules" xvfb-run -a -s "-screen 0 1600x900x24" \
-    pvbatch "$src/scripts/render_transom.py" "$out/run/transom_fn2.5.pvd" "$out/stern.png" 1 "$lambda0" 0.5 \
-    > "$out/render.log" 2>&1 || { echo "render_check: pvbatch failed:"; tail -5 "$out/render.log"; exit 1; }
+render() {
+    PYTHONPATH="$modules" xvfb-run -a -s "-screen 0 1600x900x24" \
+        pvbatch "$src/scripts/render_transom.py" "$out/run/transom_fn2.5.pvd" "$out/stern.png" 1 "$lambda0" 0.5 \
+        > "$out/render.log" 2>&1
+}
+# On a loaded machine the X server xvfb-run starts is sometimes not reachable yet ("bad X server
+# connection", seen once in a suite run beside a long run): that one failure, of the harness and not of
+# the output, gets one more try; any other failure fails the test.
+if ! render; then
+    grep -q "bad X server connection" "$out/render.log" || { echo "render_check: pvbatch failed:"; tail -5 "$out/render.log"; exit 1; }
+    echo "render_check: X server not reachable, trying once more"
+    sleep 5
+    render || { echo "render_check: pvbatch failed:"; tail -5 "$out/render.log"; exit 1; }
+fi
 grep "render_transom:" "$out/render.log"
 [ -f "$out/stern.png" ] || { echo "render_check: no PNG written"; exit 1; }
 size=$(stat -c %s "$out/stern.png")

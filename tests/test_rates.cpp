@@ -158,6 +158,30 @@ TEST(Rates, FlooredWallNeverPullsAFluidParticleInTension) {
     EXPECT_EQ(accelerationOfFluid(ParticleType::Wall, 1010.0, true), push);
 }
 
+// The same pair with the extrapolated wall pressure (no gravity): the wall takes the fluid's own tension,
+// so without the floor the pull doubles (P_w/rho_w^2 = P_a/rho_a^2); with the floor (the default) the
+// wall's pressure is 0 and the pair term max(..., 0) = 0: no pull either.
+TEST(Rates, FlooredExtrapolatedWallNeverPullsEither) {
+    const Real dx = 0.01;
+    auto accelerationOfFluid = [&](bool floor) {
+        ParticleSet ps;
+        ps.add(Vec(0.0, 0.0), Vec::Zero(), 995.0, 1000.0 * dx * dx, ParticleType::Fluid);
+        ps.add(Vec(dx, 0.0), Vec::Zero(), 1000.0, 1000.0 * dx * dx, ParticleType::Body);
+        SolverSettings s = freeSettings(dx);
+        s.boundary = BoundaryModel::PressureExtrapolation;
+        s.boundaryDensityFloor = floor;
+        Simulation sim(ps, s);
+        sim.evaluateRates(0.0);
+        return sim.particles().dvdt[indexOfId(sim.particles(), 0)];
+    };
+    const Real B = 20.0 * 20.0 * 1000.0 / 7.0;
+    const Real pOverRho2 = B * (std::pow(0.995, 7.0) - 1.0) / (995.0 * 995.0);
+    const Real pull = 1000.0 * dx * dx * pOverRho2 * dWdr(dx, freeSettings(dx).h());
+    ASSERT_GT(pull, 0.0);
+    EXPECT_NEAR(accelerationOfFluid(false).x(), 2.0 * pull, 1e-9 * pull);
+    EXPECT_EQ(accelerationOfFluid(true), Vec::Zero());
+}
+
 // A fluid particle approaching a wall particle at rho0 (no pressure): the only force is the artificial
 // viscosity, whose coefficient against walls is alpha times --boundary-viscosity: none at 0 (free slip),
 // half at 0.5, all at 1; between two fluid particles the factor does not apply.

@@ -42,6 +42,7 @@ TEST_P(Threads, OneAndTwoThreadsGiveBitwiseIdenticalParticles) {
     EXPECT_GT(maxSpeed, 0.01);
 }
 
-INSTANTIATE_TEST_SUITE_P(BothBoundaries, Threads,
-                         ::testing::Values(BoundaryModel::Dynamic, BoundaryModel::PressureExtrapolation),
+INSTANTIATE_TEST_SUITE_P(EveryBoundary, Threads,
+                         ::testing::Values(BoundaryModel::Dynamic, BoundaryModel::PressureExtrapolation,
+                                           BoundaryModel::Combined),
                          [](const auto& param) { return toString(param.param); });

@@ -33,8 +33,8 @@ fs::path runDefault(const std::string& name, const cases::RunOverrides& o = {}, 
 // VALIDATION.md section 1: p = rho0 g (H - y) at rest. Tolerances (proposed there): pressure within 3%
 // of rho0 g H in the interior (two smoothing lengths from the walls, away from the boundary
 // particles' gap), kinetic energy decaying and small: max |v| below 1% of sqrt(g H) at the end.
-// Run with both boundary models: the dynamic boundary of the paper, and the wall pressure extrapolated
-// from the fluid (Adami et al. 2012) that the transom uses.
+// Run with each boundary model: the paper's dynamic boundary, the wall pressure extrapolated from the
+// fluid (Adami et al. 2012), and the combined one (dynamic, raised to the extrapolated pressure).
 class HydrostaticTank : public ::testing::TestWithParam<BoundaryModel> {};
 
 TEST_P(HydrostaticTank, SettlesToHydrostaticPressure) {
@@ -68,7 +68,8 @@ TEST_P(HydrostaticTank, SettlesToHydrostaticPressure) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Validation, HydrostaticTank,
-                         ::testing::Values(BoundaryModel::Dynamic, BoundaryModel::PressureExtrapolation),
+                         ::testing::Values(BoundaryModel::Dynamic, BoundaryModel::PressureExtrapolation,
+                                           BoundaryModel::Combined),
                          [](const auto& param) { return toString(param.param); });
 
 // VALIDATION.md section 2. Tolerance: two established SPH codes with artificial viscosity show an RMS

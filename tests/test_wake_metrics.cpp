@@ -149,3 +149,20 @@ TEST(Transom, BodySurfaceHasNoHoles) {
                                    << worst / dx << " dx away)";
     }
 }
+
+// --resolution paper gives about the paper's 480,000 particles and, since the dynamic boundary lets
+// fluid into the stem there (README), the combined boundary; --boundary still overrides it, and the
+// other resolutions keep the dynamic boundary.
+TEST(Transom, PaperResolutionUsesTheCombinedBoundary) {
+    TransomParams p;
+    p.froude = 2.5;
+    RunOverrides paper;
+    paper.paperResolution = true;
+    const CaseSetup setup = makeTransomSetup(p, paper, "transom_fn2.5");
+    EXPECT_EQ(setup.settings.boundary, BoundaryModel::Combined);
+    EXPECT_NEAR(setup.particles.size(), 480000, 0.05 * 480000);
+    paper.boundary = BoundaryModel::Dynamic;
+    EXPECT_EQ(makeTransomSetup(p, paper, "transom_fn2.5").settings.boundary, BoundaryModel::Dynamic);
+    p.resolution = 2.0;
+    EXPECT_EQ(makeTransomSetup(p, RunOverrides{}, "transom_fn2.5").settings.boundary, BoundaryModel::Dynamic);
+}

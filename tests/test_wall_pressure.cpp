@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 using namespace sph;
 using namespace sph::test;
 
@@ -41,13 +43,21 @@ struct Extrapolated {
     CubicSplineKernel kernel{1.3 * kDx};
 };
 
-Extrapolated extrapolate(ParticleSet ps, const TaitEos& eos, const Vec& g, const Vec& bodyAcceleration) {
+constexpr Real kNoFloor = -std::numeric_limits<Real>::infinity();
+
+// The wall pressure of ps by the extrapolation (replace = true, with floor pMin) or by the combined
+// boundary's raise (replace = false), after the equation of state.
+Extrapolated extrapolate(ParticleSet ps, const TaitEos& eos, const Vec& g, const Vec& bodyAcceleration,
+                         Real pMin = kNoFloor, bool replace = true) {
     Extrapolated e{std::move(ps)};
     neighbors::CellGrid grid;
     grid.build(e.ps.r, e.kernel.radius(), {Vec(-1.0, -1.0), Vec(1.0, 1.0)});
     e.ps.reorder(grid.permutation(), false);
     applyEquationOfState(eos, e.ps);
-    extrapolateWallPressure(e.ps, grid, e.kernel, eos, g, bodyAcceleration);
+    if (replace)
+        extrapolateWallPressure(e.ps, grid, e.kernel, eos, g, bodyAcceleration, pMin);
+    else
+        raiseWallPressureToExtrapolated(e.ps, grid, e.kernel, eos, g, bodyAcceleration);
     return e;
 }
 
@@ -125,6 +135,62 @@ TEST(WallPressure, MirrorsSuction) {
             EXPECT_NEAR(e.ps.p[w], -300.0, 1e-9);
         }
         EXPECT_GT(walls, 30);
+    }
+}
+
+// Floored (pMin = 0, the default --boundary-floor on): the same wall under suction takes p = 0 and
+// rho = rho0, while under compression (+300 Pa) it still mirrors the fluid exactly.
+TEST(WallPressure, FlooredWallCarriesCompressionButNoSuction) {
+    TaitEos eos;
+    eos.c0 = 20.0;
+    for (Real pFluid : {-300.0, 300.0}) {
+        ParticleSet ps = fluidOverWall(eos, 0.2, ParticleType::Wall, uniform);
+        for (int a = 0; a < ps.size(); ++a)
+            if (ps.isFluid(a)) ps.rho[a] = eos.density(pFluid);
+        const Extrapolated e = extrapolate(ps, eos, Vec::Zero(), Vec::Zero(), 0.0);
+        int walls = 0;
+        for (int w = 0; w < e.ps.size(); ++w) {
+            if (e.ps.isFluid(w) || e.ps.r[w].y() < -2.0 * kDx) continue;
+            ++walls;
+            EXPECT_NEAR(e.ps.p[w], std::max(pFluid, 0.0), 1e-9);
+            EXPECT_NEAR(e.ps.rho[w], eos.density(std::max(pFluid, 0.0)), 1e-12);
+        }
+        EXPECT_GT(walls, 30);
+    }
+}
+
+// The combined boundary under hydrostatic water: a wall particle at rho0 (its own pressure 0) is raised
+// to the extrapolated hydrostatic pressure (the same 0.5% of rho0 g H as above), one whose own density
+// gives more (rho0 + 2%, 8.5 kPa at c0 = 20 m/s against at most 4.2 kPa) keeps its own; under
+// suction none is lowered. The densities, the continuity state, are untouched; c and P / rho^2 follow p.
+TEST(WallPressure, CombinedRaisesTheWallToTheExtrapolatedPressureOnly) {
+    TaitEos eos;
+    eos.c0 = 20.0;
+    const Real H = 0.4;
+    for (Real wallRho : {1000.0, 1020.0}) {
+        ParticleSet ps = fluidOverWall(eos, H, ParticleType::Body, hydrostatic);
+        for (int a = 0; a < ps.size(); ++a)
+            if (!ps.isFluid(a)) ps.rho[a] = wallRho;
+        const Extrapolated e = extrapolate(ps, eos, Vec(0.0, -9.81), Vec::Zero(), kNoFloor, false);
+        int walls = 0;
+        for (int w = 0; w < e.ps.size(); ++w) {
+            if (e.ps.isFluid(w) || e.ps.r[w].y() < -2.0 * kDx) continue;
+            ++walls;
+            const Real expected = wallRho == 1000.0 ? hydrostatic(e.ps.r[w].y(), H) : eos.pressure(wallRho);
+            EXPECT_NEAR(e.ps.p[w], expected, 0.005 * 1000.0 * 9.81 * H) << e.ps.r[w].transpose();
+            EXPECT_EQ(e.ps.rho[w], wallRho);
+            const Real rhoOfP = eos.density(e.ps.p[w]);
+            EXPECT_NEAR(e.ps.pOverRho2[w], e.ps.p[w] / (rhoOfP * rhoOfP), 1e-12);
+            EXPECT_NEAR(e.ps.c[w], eos.soundSpeed(rhoOfP), 1e-12);
+        }
+        EXPECT_GT(walls, 30);
+    }
+    ParticleSet suction = fluidOverWall(eos, 0.2, ParticleType::Wall, [](Real, Real) { return -300.0; });
+    const Extrapolated e = extrapolate(suction, eos, Vec::Zero(), Vec::Zero(), kNoFloor, false);
+    for (int w = 0; w < e.ps.size(); ++w) {
+        if (!e.ps.isFluid(w)) {
+            EXPECT_EQ(e.ps.p[w], 0.0);
+        }
     }
 }
 
