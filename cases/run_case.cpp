@@ -204,95 +204,132 @@ RunOutputs openOutputs(CaseSetup& setup, const std::filesystem::path& outputDir,
     return out;
 }
 
+// One run's time loop: steps the simulation to the end time, checks its health after every step,
+// samples the probes, writes the frames, the diagnostics and the checkpoints, and on Ctrl-C/SIGTERM
+// writes a checkpoint and stops.
+class TimeLoop {
+  public:
+    TimeLoop(CaseSetup& setup, Simulation& sim, RunOutputs& out, const LoopState& loop,
+             const std::filesystem::path& outputDir, const std::string& config)
+        : setup_(setup), sim_(sim), out_(out), loop_(loop), outputDir_(outputDir), config_(config),
+          tolerance_(1e-9 * setup.endTime), dtFloor_(timeStepFloor(setup.settings)) {}
+
+    // Runs to the end time; returns the loop state, its wall time that of the whole run.
+    LoopState run(const RunControl& control, std::ostream& log) {
+        if (!control.resume) {
+            writeOutput();
+            loop_.nextOutput = setup_.outputInterval;
+        }
+        Progress progress(log, setup_.endTime, sim_.time(), sim_.stepCount());
+        const InterruptGuard interrupts;
+        while (!finished()) {
+            step();
+            const bool last = finished();
+            const bool interrupted = interrupts.requested() || sim_.stepCount() == control.interruptAfterStep;
+            if (!last && (interrupted || (control.checkpointInterval > 0 &&
+                                          secondsSince(lastCheckpoint_) >= control.checkpointInterval)))
+                saveCheckpoint();
+            if (!last && interrupted) {
+                progress.done();
+                std::ostringstream msg;
+                msg << std::setprecision(6) << "run interrupted at t = " << sim_.time() << " s, step "
+                    << sim_.stepCount() << ": its state is in " << checkpointFile().string()
+                    << "; continue it with: sph_omp --resume " << outputDir_.string();
+                throw RunInterrupted(msg.str());
+            }
+            progress.update(sim_.time(), sim_.stepCount(), secondsSince(start_), last);
+        }
+        progress.done();
+        LoopState end = loop_;
+        end.wallSeconds += secondsSince(start_);
+        return end;
+    }
+
+  private:
+    bool finished() const { return sim_.time() >= setup_.endTime - tolerance_; }
+    std::filesystem::path checkpointFile() const { return outputDir_ / "checkpoint.bin"; }
+
+    // One step, its health check, the probes and, when due (or at the end), a frame.
+    void step() {
+        sim_.step();
+        const HealthReport health = checkHealth(sim_.particles(), setup_.settings, sim_.lastDt(), dtFloor_,
+                                                setup_.bodyInterior, sim_.time());
+        if (!health.ok()) stopUnhealthy(sim_, health, out_.frames, outputDir_);
+        loop_.maxFluidOutside = std::max(loop_.maxFluidOutside, health.fluidOutside);
+        for (auto& probe : setup_.probes) probe->sample(sim_);
+        if (sim_.time() >= loop_.nextOutput - tolerance_ || finished()) {
+            writeOutput();
+            while (loop_.nextOutput <= sim_.time() + tolerance_) loop_.nextOutput += setup_.outputInterval;
+        }
+    }
+
+    void writeOutput() {
+        const Diagnostics d = computeDiagnostics(sim_.particles(), setup_.settings.eos.rho0);
+        const auto t0 = Clock::now();
+        out_.frames.write(sim_.particles(), sim_.time());
+        loop_.outputSeconds += secondsSince(t0);
+        out_.diagnostics.writeRow({sim_.time(), static_cast<double>(sim_.stepCount()), sim_.lastDt(),
+                                   d.kineticEnergy, d.maxDensityDeviation, d.maxSpeed,
+                                   static_cast<double>(d.particleCount)});
+    }
+
+    void saveCheckpoint() {
+        LoopState now = loop_;
+        now.wallSeconds += secondsSince(start_);
+        writeCheckpoint(checkpointFile(), config_, sim_, now, out_.frames, out_.diagnostics, setup_.probes);
+        lastCheckpoint_ = Clock::now();
+    }
+
+    CaseSetup& setup_;
+    Simulation& sim_;
+    RunOutputs& out_;
+    LoopState loop_;
+    const std::filesystem::path& outputDir_;
+    const std::string& config_;
+    const double tolerance_;
+    const double dtFloor_;
+    const Clock::time_point start_ = Clock::now();
+    Clock::time_point lastCheckpoint_ = start_;
+};
+
+void logStart(std::ostream& log, const CaseSetup& setup, const Simulation& sim,
+              const std::filesystem::path& outputDir, const LoopState* resumed) {
+    log << "sph_omp: case " << setup.name << ", " << sim.particles().size()
+        << " particles, dx = " << setup.settings.dx << " m, c0 = " << setup.settings.eos.c0
+        << " m/s, end time " << setup.endTime << " s, " << omp_get_max_threads() << " threads, output "
+        << outputDir.string() << "\n";
+    if (resumed)
+        log << "resuming from " << (outputDir / "checkpoint.bin").string() << " at t = " << sim.time()
+            << " s, step " << sim.stepCount() << " (" << resumed->wallSeconds << " s of wall time before)\n";
+    log << std::flush;
+}
+
 } // namespace
 
 RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std::ostream& log,
                    const RunControl& control) {
     const std::string config = effectiveConfig(setup);
-    const std::filesystem::path checkpointFile = outputDir / "checkpoint.bin";
     ResumedRun resumed;
     RunOutputs outputs = openOutputs(setup, outputDir, config, control.resume, resumed);
-    io::FrameSeries& frames = outputs.frames;
-    io::CsvWriter& diagnostics = outputs.diagnostics;
-
     Simulation sim(control.resume ? std::move(resumed.particles) : std::move(setup.particles), setup.settings,
                    setup.motion, resumed.clock);
-    LoopState loop = resumed.loop;
+    logStart(log, setup, sim, outputDir, control.resume ? &resumed.loop : nullptr);
+    const LoopState end = TimeLoop(setup, sim, outputs, resumed.loop, outputDir, config).run(control, log);
+    std::error_code ec;
+    std::filesystem::remove(outputDir / "checkpoint.bin", ec); // the run is complete: nothing to resume
+
     RunSummary summary;
     summary.particles = sim.particles().size();
-    log << "sph_omp: case " << setup.name << ", " << summary.particles
-        << " particles, dx = " << setup.settings.dx << " m, c0 = " << setup.settings.eos.c0
-        << " m/s, end time " << setup.endTime << " s, " << omp_get_max_threads() << " threads, output "
-        << outputDir.string() << "\n";
-    if (control.resume)
-        log << "resuming from " << checkpointFile.string() << " at t = " << sim.time() << " s, step "
-            << sim.stepCount() << " (" << loop.wallSeconds << " s of wall time before)\n";
-    log << std::flush;
-
-    const auto start = Clock::now();
-    auto lastCheckpoint = start;
-    auto writeOutput = [&] {
-        const Diagnostics d = computeDiagnostics(sim.particles(), setup.settings.eos.rho0);
-        const auto t0 = Clock::now();
-        frames.write(sim.particles(), sim.time());
-        loop.outputSeconds += secondsSince(t0);
-        diagnostics.writeRow({sim.time(), static_cast<double>(sim.stepCount()), sim.lastDt(), d.kineticEnergy,
-                              d.maxDensityDeviation, d.maxSpeed, static_cast<double>(d.particleCount)});
-    };
-    auto saveCheckpoint = [&] {
-        LoopState now = loop;
-        now.wallSeconds += secondsSince(start);
-        writeCheckpoint(checkpointFile, config, sim, now, frames, diagnostics, setup.probes);
-        lastCheckpoint = Clock::now();
-    };
-    if (!control.resume) {
-        writeOutput();
-        loop.nextOutput = setup.outputInterval;
-    }
-    Progress progress(log, setup.endTime, sim.time(), sim.stepCount());
-    const double tolerance = 1e-9 * setup.endTime;
-    const double dtFloor = timeStepFloor(setup.settings);
-    const InterruptGuard interrupts;
-    while (sim.time() < setup.endTime - tolerance) {
-        sim.step();
-        const HealthReport health = checkHealth(sim.particles(), setup.settings, sim.lastDt(), dtFloor,
-                                                setup.bodyInterior, sim.time());
-        if (!health.ok()) stopUnhealthy(sim, health, frames, outputDir);
-        loop.maxFluidOutside = std::max(loop.maxFluidOutside, health.fluidOutside);
-        for (auto& probe : setup.probes) probe->sample(sim);
-        const bool last = sim.time() >= setup.endTime - tolerance;
-        if (sim.time() >= loop.nextOutput - tolerance || last) {
-            writeOutput();
-            while (loop.nextOutput <= sim.time() + tolerance) loop.nextOutput += setup.outputInterval;
-        }
-        const bool interrupted = interrupts.requested() || sim.stepCount() == control.interruptAfterStep;
-        if (!last && (interrupted || (control.checkpointInterval > 0 &&
-                                      secondsSince(lastCheckpoint) >= control.checkpointInterval)))
-            saveCheckpoint();
-        if (!last && interrupted) {
-            progress.done();
-            std::ostringstream msg;
-            msg << std::setprecision(6) << "run interrupted at t = " << sim.time() << " s, step "
-                << sim.stepCount() << ": its state is in " << checkpointFile.string()
-                << "; continue it with: sph_omp --resume " << outputDir.string();
-            throw RunInterrupted(msg.str());
-        }
-        progress.update(sim.time(), sim.stepCount(), secondsSince(start), last);
-    }
-    progress.done();
-    std::error_code ec;
-    std::filesystem::remove(checkpointFile, ec); // the run is complete: nothing to resume
     summary.steps = sim.stepCount();
-    summary.frames = frames.framesWritten();
+    summary.frames = outputs.frames.framesWritten();
     summary.simulatedTime = sim.time();
-    summary.wallSeconds = loop.wallSeconds + secondsSince(start);
-    summary.outputSeconds = loop.outputSeconds;
-    summary.maxFluidOutside = loop.maxFluidOutside;
-
+    summary.wallSeconds = end.wallSeconds;
+    summary.outputSeconds = end.outputSeconds;
+    summary.maxFluidOutside = end.maxFluidOutside;
     std::ostringstream lines;
     for (auto& probe : setup.probes) probe->finish(sim, lines);
-    logSummary(log, summary, control.resume ? loop.wallSeconds : -1.0);
-    log << lines.str() << "output: " << frames.pvdPath().string() << "\n";
+    logSummary(log, summary, control.resume ? resumed.loop.wallSeconds : -1.0);
+    log << lines.str() << "output: " << outputs.frames.pvdPath().string() << "\n";
     return summary;
 }
 
