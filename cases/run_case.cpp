@@ -1,6 +1,7 @@
 // The time loop of a run.
 #include "cases/run_case.hpp"
 
+#include "cases/progress.hpp"
 #include "cases/run_checkpoint.hpp"
 
 #include "io/atomic_file.hpp"
@@ -31,48 +32,6 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
-
-// One progress line: rewritten in place on a terminal, plain lines every 10% otherwise.
-class Progress {
-  public:
-    // A resumed run starts at t0 after steps0 steps: the rate and the ETA count from there.
-    Progress(std::ostream& out, double endTime, double t0, long steps0)
-        : out_(out), endTime_(endTime), tty_(isatty(STDOUT_FILENO)), start_(fractionAt(t0)), steps0_(steps0),
-          nextFraction_(start_) {}
-    void update(double t, long steps, double wall, bool force = false) {
-        const double fraction = fractionAt(t);
-        if (tty_) {
-            if (!force && wall - lastWall_ < 0.5) return;
-        } else if (!force && fraction < nextFraction_) {
-            return;
-        }
-        lastWall_ = wall;
-        while (nextFraction_ <= fraction) nextFraction_ += 0.1;
-        const double rate = wall > 0 ? (steps - steps0_) / wall : 0.0;
-        const double eta = fraction > start_ ? wall * (1.0 - fraction) / (fraction - start_) : 0.0;
-        std::ostringstream line;
-        line << std::fixed << std::setprecision(4) << "t = " << t << " s  " << std::setprecision(1)
-             << 100.0 * fraction << "%  step " << steps << "  " << rate << " steps/s  ETA "
-             << std::setprecision(0) << eta << " s";
-        if (tty_)
-            out_ << "\r" << line.str() << "    " << std::flush;
-        else
-            out_ << line.str() << "\n" << std::flush;
-    }
-    void done() {
-        if (tty_) out_ << "\n";
-    }
-
-  private:
-    double fractionAt(double t) const { return endTime_ > 0 ? std::min(1.0, t / endTime_) : 1.0; }
-    std::ostream& out_;
-    double endTime_;
-    bool tty_;
-    double start_;
-    long steps0_;
-    double lastWall_ = -1.0;
-    double nextFraction_ = 0.0;
-};
 
 volatile std::sig_atomic_t interruptRequested = 0;
 
@@ -220,7 +179,7 @@ class TimeLoop {
             writeOutput();
             loop_.nextOutput = setup_.outputInterval;
         }
-        Progress progress(log, setup_.endTime, sim_.time(), sim_.stepCount());
+        Progress progress(log, setup_.endTime, sim_.time(), sim_.stepCount(), isatty(STDOUT_FILENO) != 0);
         const InterruptGuard interrupts;
         while (!finished()) {
             step();
