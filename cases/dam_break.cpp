@@ -115,6 +115,15 @@ CaseSetup makeDamBreak(const RunOverrides& o) {
 
 } // namespace
 
+bool frontAt(const std::vector<FrontSample>& series, double T, double& Z) {
+    const auto hi = std::lower_bound(series.begin(), series.end(), T,
+                                     [](const FrontSample& s, double t) { return s.T < t; });
+    if (hi == series.begin() || hi == series.end()) return false;
+    const auto lo = hi - 1;
+    Z = lo->Z + (T - lo->T) / (hi->T - lo->T) * (hi->Z - lo->Z);
+    return true;
+}
+
 const std::vector<FrontSample>& martinMoyceTable() {
     static const std::vector<FrontSample> table{{0.41, 1.11}, {0.84, 1.22}, {1.19, 1.44}, {1.43, 1.67},
                                                 {1.63, 1.89}, {1.83, 2.11}, {1.98, 2.33}, {2.20, 2.56},
@@ -126,17 +135,11 @@ const std::vector<FrontSample>& martinMoyceTable() {
 FrontComparison compareWithMartinMoyce(const std::vector<FrontSample>& series) {
     FrontComparison c;
     double sum2 = 0.0, sumRel2 = 0.0;
-    std::vector<FrontSample> covered;
     for (const FrontSample& e : martinMoyceTable()) {
-        auto hi = std::lower_bound(series.begin(), series.end(), e.T,
-                                   [](const FrontSample& s, double T) { return s.T < T; });
-        if (hi == series.begin() || hi == series.end()) continue;
-        const auto lo = hi - 1;
-        const double w = (e.T - lo->T) / (hi->T - lo->T);
-        const double Z = lo->Z + w * (hi->Z - lo->Z);
+        double Z;
+        if (!frontAt(series, e.T, Z)) continue;
         sum2 += (Z - e.Z) * (Z - e.Z);
         sumRel2 += (Z - e.Z) * (Z - e.Z) / (e.Z * e.Z);
-        covered.push_back(e);
         ++c.points;
     }
     if (c.points > 0) {
@@ -146,6 +149,18 @@ FrontComparison compareWithMartinMoyce(const std::vector<FrontSample>& series) {
     c.frontSpeed = fittedSpeed(series, 1.43, 3.33);
     c.experimentSpeed = fittedSpeed(martinMoyceTable(), 1.43, 3.33);
     return c;
+}
+
+double rmsFrontDifference(const std::vector<FrontSample>& a, const std::vector<FrontSample>& b) {
+    double sum2 = 0.0;
+    int points = 0;
+    for (const FrontSample& e : martinMoyceTable()) {
+        double za, zb;
+        if (!frontAt(a, e.T, za) || !frontAt(b, e.T, zb)) continue;
+        sum2 += (za - zb) * (za - zb);
+        ++points;
+    }
+    return points > 0 ? std::sqrt(sum2 / points) : std::nan("");
 }
 
 CaseInfo damBreakCase() {

@@ -33,7 +33,13 @@ struct FrontComparison {
 // Martin & Moyce Table 2 (a = 0.05715 m): T and Z.
 const std::vector<FrontSample>& martinMoyceTable();
 
+// Z of a series (ascending T) interpolated linearly at T; false outside the series.
+bool frontAt(const std::vector<FrontSample>& series, double T, double& Z);
+
 // Z_sph interpolated linearly in T at each table time covered by the series.
 FrontComparison compareWithMartinMoyce(const std::vector<FrontSample>& series);
+
+// RMS over the table's times of Z_a(T) - Z_b(T), two runs compared (NaN if no table time is in both).
+double rmsFrontDifference(const std::vector<FrontSample>& a, const std::vector<FrontSample>& b);
 
 } // namespace sph::cases

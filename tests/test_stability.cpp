@@ -15,6 +15,8 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 using namespace sph;
 namespace fs = std::filesystem;
@@ -57,12 +59,14 @@ Outcome runDamBreak(const cases::RunOverrides& o, const std::string& tag) {
     return run(setup, "dam_break_" + tag);
 }
 
-cases::FrontComparison front(const Outcome& r) {
+std::vector<cases::FrontSample> frontSeries(const Outcome& r) {
     std::vector<cases::FrontSample> series;
     for (const std::vector<double>& row : test::readCsv(r.dir / "front.csv"))
         series.push_back({row[0], row[1]});
-    return cases::compareWithMartinMoyce(series);
+    return series;
 }
+
+cases::FrontComparison front(const Outcome& r) { return cases::compareWithMartinMoyce(frontSeries(r)); }
 
 cases::RunOverrides coarseDamBreak() {
     cases::RunOverrides o;
@@ -107,6 +111,42 @@ TEST(Stability, SoundSpeedSweep) {
         EXPECT_LE(c.frontSpeed, 2.0);
         previous = r.maxDensityDeviation;
     }
+}
+
+// The stiff equation of state converges to one flow once the physical viscosity is held: Monaghan's
+// artificial viscosity acts as nu = alpha h c0 / 8 (VALIDATION.md section 4), so a sweep of c0 at a
+// fixed alpha also sweeps the viscosity. With alpha c0 held at the default's (alpha = 0.02 at
+// c0 = 10 sqrt(g 2a)), c0 = 5, 10, 20, 40 sqrt(g 2a) differ only in compressibility, whose effect falls
+// like (U / c0)^2 (section 5). Check (proposed): from c0 = 10 on (the c0 >= 10 U of section 4) the
+// front Z(T) of successive c0 differs by less than a quarter particle spacing (dx / 4 = 1 / 80 in Z at
+// a/dx = 20; the front is the foremost particle, so this is below the probe's own resolution), and the
+// step from 5 to 10 changes it more than the step from 10 to 20 (the compressibility effect falls).
+TEST(Stability, SoundSpeedSweepAtFixedViscosity) {
+    const cases::RunOverrides base = coarseDamBreak();
+    const double quarterSpacing = 0.25 / *base.resolution;
+    std::vector<double> factors{5.0, 10.0, 20.0, 40.0}, differences;
+    std::vector<std::vector<cases::FrontSample>> fronts;
+    for (double factor : factors) {
+        cases::RunOverrides o = base;
+        o.c0Factor = factor;
+        const double alpha = 0.02 * 10.0 / factor;
+        o.alpha = alpha;
+        const Outcome r = runDamBreak(o, "fixed_nu_c0_" + std::to_string(static_cast<int>(factor)));
+        ASSERT_FALSE(r.stopped) << r.message;
+        fronts.push_back(frontSeries(r));
+        if (fronts.size() >= 2)
+            differences.push_back(cases::rmsFrontDifference(fronts[fronts.size() - 2], fronts.back()));
+        std::cout << "c0/sqrt(g 2a) = " << factor << ", alpha = " << alpha << ": max |rho/rho0 - 1| = "
+                  << r.maxDensityDeviation << ", front RMS relative " << front(r).rmsRelativeError;
+        if (!differences.empty())
+            std::cout << ", RMS Z difference to c0 factor " << factors[fronts.size() - 2] << ": "
+                      << differences.back();
+        std::cout << "\n";
+    }
+    ASSERT_EQ(differences.size(), 3u);
+    EXPECT_GT(differences[0], differences[1]) << "c0 5 -> 10 against 10 -> 20";
+    EXPECT_LT(differences[1], quarterSpacing) << "c0 10 -> 20";
+    EXPECT_LT(differences[2], quarterSpacing) << "c0 20 -> 40";
 }
 
 // alpha = 0, 0.01, 0.1: each run is stable or detected, never NaNs in its frames (the monitor checks
