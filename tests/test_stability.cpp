@@ -243,18 +243,19 @@ Outcome runTransom(double froude, double alpha, double resolution, double develo
 } // namespace
 
 // High Froude numbers (VALIDATION.md section 5: spray, isolated particles, long waves; check no lost
-// wall particles and the wavelength still near lambda0). Fn_T = 3, with a developed wake, takes 4 minutes
-// on 2 threads: it is the long validation's TransomValidation.HighFroude3
-// (tests/test_transom_validation.cpp), reported in the README.
-//
-// Fn_T = 4 (lambda0 = 100 T) at T/dx = 2 for 0.75 lambda0 after the ramp, which fits the suite (the wake
-// is too short for a wavelength): stable, no boundary particle lost, no fluid inside the body.
-TEST(Stability, TransomAtFroude4) {
-    cases::TransomResults res;
-    const Outcome r = runTransom(4.0, 0.02, 2.0, 0.5, 0.25, res);
-    EXPECT_FALSE(r.stopped) << r.message;
-    EXPECT_EQ(res.boundaryLost, 0);
-    EXPECT_EQ(res.maxFluidInBody, 0);
+// wall particles and the wavelength still near lambda0). Fn_T = 3 (lambda0 = 56.5 T) and 4 (100 T) at
+// T/dx = 2 for 0.75 lambda0 after the ramp, which fits the suite (the wake is too short for a
+// wavelength): stable, no boundary particle lost, no fluid inside the body. The wavelength check at
+// Fn_T = 3, with a developed wake (4 minutes on 2 threads), is the long validation's
+// TransomValidation.HighFroude3 (tests/test_transom_validation.cpp), reported in the README.
+TEST(Stability, TransomAtFroude3And4) {
+    for (double froude : {3.0, 4.0}) {
+        cases::TransomResults res;
+        const Outcome r = runTransom(froude, 0.02, 2.0, 0.5, 0.25, res);
+        EXPECT_FALSE(r.stopped) << "Fn_T " << froude << ": " << r.message;
+        EXPECT_EQ(res.boundaryLost, 0) << "Fn_T " << froude;
+        EXPECT_EQ(res.maxFluidInBody, 0) << "Fn_T " << froude;
+    }
 }
 
 // No artificial viscosity on the transom (Fn_T = 2.5, 0.75 lambda0 after the ramp): stable or detected
