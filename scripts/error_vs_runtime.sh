@@ -6,10 +6,11 @@
 #   OUT/error_vs_work.png      log error against log particle-steps (machine independent)
 # and prints the observed order of convergence between successive resolutions.
 #
-#   bash scripts/error_vs_runtime.sh [--quick] [--transom] [--exe PATH] [OUT]
+#   bash scripts/error_vs_runtime.sh [--quick] [--transom] [--plot-only] [--exe PATH] [OUT]
 #
 # --quick: two or three coarse resolutions, and exit 1 unless every error falls as the resolution rises
 #          (the CTest test `error_vs_runtime_quick`);
+# --plot-only: redraw the two plots from OUT/error_vs_runtime.csv of an earlier run, run nothing;
 # --transom: also the transom at T/dx = 2, 3, 4 (Fn_T = 2.5; about an hour on 2 cores; the environment
 #            variables TRANSOM_RESOLUTIONS and TRANSOM_END_TIME change the resolutions and the end time;
 #            a transom run the health monitor stops is reported and left out, the finest completed run
@@ -22,12 +23,14 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 quick=0
 transom=0
+plot_only=0
 exe="$here/../build/sph_omp"
 out=""
 while [ $# -gt 0 ]; do
     case $1 in
     --quick) quick=1 ;;
     --transom) transom=1 ;;
+    --plot-only) plot_only=1 ;;
     --exe) exe=$2; shift ;;
     *) out=$1 ;;
     esac
@@ -38,7 +41,6 @@ threads=${OMP_NUM_THREADS:-2}
 export OMP_NUM_THREADS=$threads
 mkdir -p "$out"
 csv="$out/error_vs_runtime.csv"
-echo "case,knob,resolution,c0_factor,cfl,particles,steps,particle_steps,wall_s,threads,metric,error" >"$csv"
 
 # run NAME KNOB RES C0F CFL ARGS...: one run into $out/NAME; echoes its summary line's figures.
 run() {
@@ -72,6 +74,46 @@ absdiff() { # |x - y|, nan if either is missing (the run ended before its window
 rms_difference() { # two files of numbers, line by line
     paste "$1" "$2" | awk '{ d = $1 - $2; s += d * d; n++ } END { printf "%.6g\n", sqrt(s / n) }'
 }
+
+# The work-precision plots from $csv (gnuplot; skipped without it).
+plot_figures() {
+    command -v gnuplot >/dev/null || { echo "gnuplot not found: no plots"; return 0; }
+    for axis in time work; do
+        col=9
+        label="wall time [s] ($threads threads)"
+        if [ $axis = work ]; then col=8; label="particle-steps"; fi
+        gnuplot <<EOF
+set terminal pngcairo size 800,700
+set output "$out/error_vs_$axis.png"
+set datafile separator ","
+set logscale xy
+set xlabel "$label"
+set ylabel "error"
+set key below
+set grid
+# The reference's own uncertainty (VALIDATION.md sections 2 and 6): digitisations of Martin & Moyce's
+# table differ by 5-10% late in the run, so a relative front error inside this band is within it.
+set object 1 rect from graph 0, first 0.05 to graph 1, first 0.10 behind fc rgb "#e6e6e6" fillstyle solid noborder
+set label 1 "Martin and Moyce: digitisations differ by 5-10%" at graph 0.02, first 0.056 font ",9"
+plot "< awk -F, '\$1==\"hydrostatic_tank\" && \$2==\"resolution\"' $csv" using $col:12 with linespoints title "tank: pressure RMS / (rho0 g H)", \
+ "< awk -F, '\$1==\"dam_break\" && \$2==\"resolution\" && \$11==\"front_vs_finest\"' $csv" using $col:12 with linespoints title "dam break: Z vs finest run", \
+ "< awk -F, '\$1==\"dam_break\" && \$2==\"resolution\" && \$11==\"front_vs_experiment\"' $csv" using $col:12 with linespoints title "dam break: Z vs experiment (rel.)", \
+ "< awk -F, '\$1==\"dam_break\" && \$2==\"c0_factor\"' $csv" using $col:12 with points pt 7 title "dam break a/dx=40: c0 factor 10, 20, 40", \
+ "< awk -F, '\$1==\"dam_break\" && \$2==\"cfl\"' $csv" using $col:12 with points pt 5 title "dam break a/dx=40: CFL 0.1, 0.2, 0.3", \
+ "< awk -F, '\$1==\"transom_fn2.5\" && \$11==\"lambda_vs_finest\"' $csv" using $col:12 with linespoints title "transom: lambda/lambda0 vs finest", \
+ "< awk -F, '\$1==\"transom_fn2.5\" && \$11==\"a1_vs_finest\"' $csv" using $col:12 with linespoints title "transom: a1/T vs finest"
+EOF
+    done
+    echo "plots: $out/error_vs_time.png, $out/error_vs_work.png"
+}
+
+if [ $plot_only -eq 1 ]; then # redraw the plots of an earlier run's table
+    [ -f "$csv" ] || { echo "error_vs_runtime: no $csv to plot" >&2; exit 2; }
+    threads=$(awk -F, 'NR == 2 { print $10 }' "$csv") # the runs' thread count, for the axis label
+    plot_figures
+    exit 0
+fi
+echo "case,knob,resolution,c0_factor,cfl,particles,steps,particle_steps,wall_s,threads,metric,error" >"$csv"
 
 if [ $quick -eq 1 ]; then
     tank_res="10 20"
@@ -165,30 +207,6 @@ while IFS=, read -r cs metric; do
 done < <(awk -F, 'NR > 1 && $2 == "resolution" { print $1 "," $11 }' "$csv" | sort -u)
 rm -f "$out/.series"
 
-if command -v gnuplot >/dev/null; then
-    for axis in time work; do
-        col=9
-        label="wall time [s] ($threads threads)"
-        if [ $axis = work ]; then col=8; label="particle-steps"; fi
-        gnuplot <<EOF
-set terminal pngcairo size 800,700
-set output "$out/error_vs_$axis.png"
-set datafile separator ","
-set logscale xy
-set xlabel "$label"
-set ylabel "error"
-set key below
-set grid
-plot "< awk -F, '\$1==\"hydrostatic_tank\" && \$2==\"resolution\"' $csv" using $col:12 with linespoints title "tank: pressure RMS / (rho0 g H)", \
-     "< awk -F, '\$1==\"dam_break\" && \$2==\"resolution\" && \$11==\"front_vs_finest\"' $csv" using $col:12 with linespoints title "dam break: Z vs finest run", \
-     "< awk -F, '\$1==\"dam_break\" && \$2==\"resolution\" && \$11==\"front_vs_experiment\"' $csv" using $col:12 with linespoints title "dam break: Z vs experiment (rel.)", \
-     "< awk -F, '\$1==\"dam_break\" && \$2==\"c0_factor\"' $csv" using $col:12 with points pt 7 title "dam break a/dx=40: c0 factor 10, 20, 40", \
-     "< awk -F, '\$1==\"dam_break\" && \$2==\"cfl\"' $csv" using $col:12 with points pt 5 title "dam break a/dx=40: CFL 0.1, 0.2, 0.3", \
-     "< awk -F, '\$1==\"transom_fn2.5\" && \$11==\"lambda_vs_finest\"' $csv" using $col:12 with linespoints title "transom: lambda/lambda0 vs finest", \
-     "< awk -F, '\$1==\"transom_fn2.5\" && \$11==\"a1_vs_finest\"' $csv" using $col:12 with linespoints title "transom: a1/T vs finest"
-EOF
-    done
-    echo "plots: $out/error_vs_time.png, $out/error_vs_work.png"
-fi
+plot_figures
 echo "table: $csv"
 [ $quick -eq 0 ] || [ $falls -eq 1 ]

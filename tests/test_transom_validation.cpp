@@ -1,5 +1,5 @@
-// Validation of the transom stern runs against physical bounds (VALIDATION.md section 3), at a coarse
-// resolution that fits the suite: Fn_T = 2 and 2.5 run side by side, one thread each.
+// Long validation of the transom stern against physical bounds (VALIDATION.md section 3), at T/dx = 3
+// (label validation_long, not in the suite): Fn_T = 2 and 2.5 run side by side, one thread each.
 #include "cases/case.hpp"
 #include "cases/run_case.hpp"
 #include "cases/transom.hpp"
@@ -52,15 +52,13 @@ TransomRun runTransom(const TransomParams& p, const std::string& name, int threa
     return run;
 }
 
-// Fn_T = 2 or 2.5 at kResolution, one thread. Two developed wavelengths behind the transom at the
-// window start are enough for the first two crests (at about lambda/2 and 3 lambda/2); the default run
-// develops three.
+// Fn_T = 2 or 2.5 at kResolution, one thread, in the default layout: 3 lambda0 of developed wake behind
+// the transom when the window opens (VALIDATION.md section 3: at least 3 lambda0 of wake; a shorter one,
+// 2 lambda0, measured the wavelength 5-7% long at both Froude numbers).
 TransomRun runTransom(double froude) {
     TransomParams p;
     p.froude = froude;
     p.resolution = kResolution;
-    p.developLengths = 4.0;
-    p.wakeLengths = 2.0;
     std::ostringstream name;
     name << "transom_validation_fn" << froude;
     return runTransom(p, name.str(), 1);
