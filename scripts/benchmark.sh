@@ -41,17 +41,21 @@ else
     warmup=10
     repeats=3
 fi
-for case in dam_break transom_fn2.5; do
-    for entry in "${sizes[@]}"; do
-        n=${entry%%:*}
-        steps=${entry##*:}
-        for threads in 1 2; do
-            echo "benchmark: $case, $n particles, $threads thread(s), $repeats x $steps steps" >&2
-            OMP_NUM_THREADS=$threads OMP_PROC_BIND=true "$exe" --case "$case" --particles "$n" \
-                --steps "$steps" --warmup "$warmup" --repeats "$repeats" --csv "$csv" > /dev/null
-        done
+# bench CASE SIZE:STEPS [ARGS...]: one size at 1 and 2 threads.
+bench() {
+    local case=$1 n=${2%%:*} steps=${2##*:}
+    shift 2
+    for threads in 1 2; do
+        echo "benchmark: $case $*, $n particles, $threads thread(s), $repeats x $steps steps" >&2
+        OMP_NUM_THREADS=$threads OMP_PROC_BIND=true "$exe" --case "$case" --particles "$n" \
+            --steps "$steps" --warmup "$warmup" --repeats "$repeats" --csv "$csv" "$@" > /dev/null
     done
+}
+for case in dam_break transom_fn2.5; do
+    for entry in "${sizes[@]}"; do bench "$case" "$entry"; done
 done
+# The paper resolution's configuration: the transom with the combined boundary at the largest size.
+bench transom_fn2.5 "${sizes[-1]}" --boundary combined
 
 # The table: one line per case and size, the 2-thread figures with the speed-up over 1 thread.
 awk -F, '
@@ -63,19 +67,19 @@ NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
     pss[key, t] = $col["particle_steps_per_s"]
     ns[key, t] = $col["ns_per_pair_core"]
     nb[key] = $col["mean_neighbours"]
-    grid[key, t] = $col["grid_pct"]; rates[key, t] = $col["rates_pct"]
+    grid[key, t] = $col["grid_pct"]; rates[key, t] = $col["rates_pct"]; wallp[key, t] = $col["wall_pressure_pct"]
     filt[key, t] = $col["filter_pct"]; integ[key, t] = $col["integration_pct"]
     outp[key, t] = $col["output_pct_at_interval"]; mem[key, t] = $col["bytes_per_particle"]
 }
 END {
-    printf "%-22s %8s %6s %12s %12s %9s %9s %7s %7s %7s %7s %7s %8s\n", "case particles", "nbrs", "", \
-        "p-steps/s 1T", "p-steps/s 2T", "speed-up", "ns/pair", "grid%", "rates%", "filt%", "integ%", \
-        "output%", "B/part"
+    printf "%-31s %8s %12s %12s %9s %9s %7s %7s %7s %7s %7s %7s %8s\n", "case particles", "nbrs", \
+        "p-steps/s 1T", "p-steps/s 2T", "speed-up", "ns/pair", "grid%", "wallp%", "rates%", "filt%", \
+        "integ%", "output%", "B/part"
     for (k = 1; k <= n; ++k) {
         key = order[k]
         s = pss[key, 1] > 0 ? pss[key, 2] / pss[key, 1] : 0
-        printf "%-22s %8.1f %6s %12.3g %12.3g %9.2f %9.2f %7.1f %7.1f %7.1f %7.1f %7.2f %8.0f\n", key, nb[key], "", \
-            pss[key, 1], pss[key, 2], s, ns[key, 2], grid[key, 2], rates[key, 2], filt[key, 2], \
+        printf "%-31s %8.1f %12.3g %12.3g %9.2f %9.2f %7.1f %7.1f %7.1f %7.1f %7.1f %7.2f %8.0f\n", key, nb[key], \
+            pss[key, 1], pss[key, 2], s, ns[key, 2], grid[key, 2], wallp[key, 2], rates[key, 2], filt[key, 2], \
             integ[key, 2], outp[key, 2], mem[key, 2]
     }
     print "(ns/pair: fused rates pass, per neighbour pair per core, 2 threads; percentages of a step at 2 threads;"

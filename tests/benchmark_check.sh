@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The benchmark's quick mode runs and writes one CSV row per case and thread count, every figure a
-# finite positive number (the shares may be 0). Not a timing test: no figure is compared to a target.
+# The benchmark's quick mode runs and writes one CSV row per configuration (dam break, transom, transom
+# with the combined boundary) and thread count, every figure a finite positive number (the shares may
+# be 0, but the combined boundary's wall-pressure share is positive). Not a timing test: no figure is compared to a target.
 set -euo pipefail
 exe="$1"
 out="$2"
@@ -8,7 +9,7 @@ rm -rf "$out"
 bash "$(dirname "$0")/../scripts/benchmark.sh" --quick --exe "$exe" "$out" > "$out.log" 2>&1 || { cat "$out.log"; exit 1; }
 csv="$out/benchmark.csv"
 awk -F, '
-NR == 1 { cols = NF; for (i = 1; i <= NF; ++i) name[i] = $i; next }
+NR == 1 { cols = NF; for (i = 1; i <= NF; ++i) { name[i] = $i; if ($i == "wall_pressure_pct") col_wallp = i }; next }
 {
     rows++
     if (NF != cols) { print "row " NR ": " NF " fields, header has " cols; bad = 1 }
@@ -19,11 +20,13 @@ NR == 1 { cols = NF; for (i = 1; i <= NF; ++i) name[i] = $i; next }
         }
     }
     seen[$1 " " $4] = 1
+    if ($1 ~ /combined/ && $col_wallp + 0 <= 0) { print "row " NR ": the combined boundary spent no time in its wall pass"; bad = 1 }
 }
 END {
-    if (rows != 4) { print rows " rows, expected 4 (2 cases x 2 thread counts)"; bad = 1 }
-    if (!(("dam_break 1") in seen) || !(("dam_break 2") in seen) || !(("transom_fn2.5 1") in seen) ||
-        !(("transom_fn2.5 2") in seen)) { print "missing a case or thread count"; bad = 1 }
+    if (rows != 6) { print rows " rows, expected 6 (3 configurations x 2 thread counts)"; bad = 1 }
+    split("dam_break transom_fn2.5 transom_fn2.5/combined", configs, " ")
+    for (c in configs) for (t = 1; t <= 2; ++t)
+        if (!((configs[c] " " t) in seen)) { print "missing " configs[c] " at " t " thread(s)"; bad = 1 }
     exit bad
 }' "$csv"
 grep -q "speed-up" "$out/benchmark_table.txt" || { echo "no table"; exit 1; }

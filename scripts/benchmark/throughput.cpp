@@ -10,6 +10,7 @@
 #include "solver/continuity.hpp"
 #include "solver/momentum.hpp"
 #include "solver/rates.hpp"
+#include "solver/scheme.hpp"
 #include "solver/signal_speed.hpp"
 #include "solver/simulation.hpp"
 #include "solver/xsph.hpp"
@@ -26,6 +27,8 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
+#include <optional>
 #include <vector>
 
 namespace {
@@ -57,9 +60,11 @@ double peakResidentBytes() {
     return 1024.0 * static_cast<double>(usage.ru_maxrss); // ru_maxrss is in KiB on Linux
 }
 
-// The case at about `target` particles: resolution scaled from a coarse trial (count ~ resolution^2).
-cases::CaseSetup setupWithParticles(const cases::CaseInfo& info, double target) {
+// The case at about `target` particles (with `boundary` if given): resolution scaled from a coarse trial (count ~ resolution^2).
+cases::CaseSetup setupWithParticles(const cases::CaseInfo& info, double target,
+                                    std::optional<BoundaryModel> boundary) {
     cases::RunOverrides o;
+    o.boundary = boundary;
     double resolution = 2.0 * info.coarseResolution;
     for (int pass = 0; pass < 3; ++pass) {
         o.resolution = resolution;
@@ -109,12 +114,20 @@ int main(int argc, char** argv) {
     app.add_option("--repeats", repeats, "Timed blocks; the median is reported [-]")
         ->check(CLI::Range(1, 100));
     app.add_option("--csv", csv, "Append one row to this CSV file (header written if new)");
+    std::map<std::string, BoundaryModel> boundaryNames;
+    for (BoundaryModel b : {BoundaryModel::Dynamic, BoundaryModel::PressureExtrapolation, BoundaryModel::Combined})
+        boundaryNames[toString(b)] = b;
+    std::optional<BoundaryModel> boundary;
+    app.add_option("--boundary", boundary, "Wall/body pressure model [default: the case's]; the CSV's case "
+                                           "becomes CASE/MODEL")
+        ->transform(CLI::CheckedTransformer(boundaryNames, CLI::ignore_case));
     CLI11_PARSE(app, argc, argv);
 
     try {
         const double rssBefore = residentBytes();
         const cases::CaseInfo* info = cases::findCase(caseName);
-        cases::CaseSetup setup = setupWithParticles(*info, particles);
+        cases::CaseSetup setup = setupWithParticles(*info, particles, boundary);
+        const std::string label = boundary ? caseName + "/" + toString(*boundary) : caseName;
         const int threads = omp_get_max_threads();
         const int n = setup.particles.size();
         const std::vector<io::OutputField> fields = setup.outputFields;
@@ -143,10 +156,10 @@ int main(int argc, char** argv) {
         const double tRates = median(rates);
         const double evaluations = 2.0 * steps;
 
-        // Pairs of the rates pass: fluid particles, and boundary particles with the dynamic boundary.
+        // Pairs of the rates pass: fluid particles, and boundary particles where they take continuity.
         const ParticleSet& ps = sim.particles();
         const std::vector<int> counts = neighbors::countNeighbors(sim.grid(), ps.r, sim.kernel().radius());
-        const bool dynamic = sim.settings().boundary == BoundaryModel::Dynamic;
+        const bool dynamic = hasContinuity(sim.settings().boundary);
         double pairs = 0.0, passParticles = 0.0, fluid = 0.0;
         for (int a = 0; a < n; ++a) {
             fluid += ps.isFluid(a);
@@ -212,7 +225,7 @@ int main(int argc, char** argv) {
         std::cout << std::setprecision(4);
         for (const auto& [key, value] : row) {
             if (key == "case")
-                std::cout << "case " << caseName << "\n";
+                std::cout << "case " << label << "\n";
             else
                 std::cout << "  " << std::left << std::setw(24) << key << value << "\n";
         }
@@ -225,7 +238,7 @@ int main(int argc, char** argv) {
                 for (size_t k = 0; k < row.size(); ++k) out << (k ? "," : "") << row[k].first;
                 out << "\n";
             }
-            out << caseName;
+            out << label;
             for (size_t k = 1; k < row.size(); ++k) out << "," << row[k].second;
             out << "\n";
         }
