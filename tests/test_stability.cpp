@@ -66,7 +66,9 @@ std::vector<cases::FrontSample> frontSeries(const Outcome& r) {
     return series;
 }
 
-cases::FrontComparison front(const Outcome& r) { return cases::compareWithMartinMoyce(frontSeries(r)); }
+cases::FrontComparison front(const Outcome& r) {
+    return cases::compareWithMartinMoyce(frontSeries(r));
+}
 
 cases::RunOverrides coarseDamBreak() {
     cases::RunOverrides o;
@@ -136,8 +138,9 @@ TEST(Stability, SoundSpeedSweepAtFixedViscosity) {
         fronts.push_back(frontSeries(r));
         if (fronts.size() >= 2)
             differences.push_back(cases::rmsFrontDifference(fronts[fronts.size() - 2], fronts.back()));
-        std::cout << "c0/sqrt(g 2a) = " << factor << ", alpha = " << alpha << ": max |rho/rho0 - 1| = "
-                  << r.maxDensityDeviation << ", front RMS relative " << front(r).rmsRelativeError;
+        std::cout << "c0/sqrt(g 2a) = " << factor << ", alpha = " << alpha
+                  << ": max |rho/rho0 - 1| = " << r.maxDensityDeviation << ", front RMS relative "
+                  << front(r).rmsRelativeError;
         if (!differences.empty())
             std::cout << ", RMS Z difference to c0 factor " << factors[fronts.size() - 2] << ": "
                       << differences.back();

@@ -60,7 +60,8 @@ double peakResidentBytes() {
     return 1024.0 * static_cast<double>(usage.ru_maxrss); // ru_maxrss is in KiB on Linux
 }
 
-// The case at about `target` particles (with `boundary` if given): resolution scaled from a coarse trial (count ~ resolution^2).
+// The case at about `target` particles (with `boundary` if given): resolution scaled from a coarse
+// trial (count ~ resolution^2).
 cases::CaseSetup setupWithParticles(const cases::CaseInfo& info, double target,
                                     std::optional<BoundaryModel> boundary) {
     cases::RunOverrides o;
@@ -115,11 +116,13 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 100));
     app.add_option("--csv", csv, "Append one row to this CSV file (header written if new)");
     std::map<std::string, BoundaryModel> boundaryNames;
-    for (BoundaryModel b : {BoundaryModel::Dynamic, BoundaryModel::PressureExtrapolation, BoundaryModel::Combined})
+    for (BoundaryModel b :
+         {BoundaryModel::Dynamic, BoundaryModel::PressureExtrapolation, BoundaryModel::Combined})
         boundaryNames[toString(b)] = b;
     std::optional<BoundaryModel> boundary;
-    app.add_option("--boundary", boundary, "Wall/body pressure model [default: the case's]; the CSV's case "
-                                           "becomes CASE/MODEL")
+    app.add_option("--boundary", boundary,
+                   "Wall/body pressure model [default: the case's]; the CSV's case "
+                   "becomes CASE/MODEL")
         ->transform(CLI::CheckedTransformer(boundaryNames, CLI::ignore_case));
     CLI11_PARSE(app, argc, argv);
 
