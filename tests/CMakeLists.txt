@@ -18,7 +18,7 @@ sph_test(smoke_tests smoke OMP_WAIT_POLICY=PASSIVE test_smoke.cpp test_checkpoin
 sph_test(validation_tests validation OMP_NUM_THREADS=1 test_validation.cpp)
 sph_test(stability_tests stability OMP_NUM_THREADS=1 test_stability.cpp)
 
-# The transom validation runs Fn_T = 2 and 2.5 side by side for about 25 minutes on 2 cores: longer
+# The transom validation runs Fn_T = 2 and 2.5 side by side for about 20 minutes on 2 cores: longer
 # than the suite's budget, so it is built only on request (-DSPH_LONG_VALIDATION=ON) and labelled
 # validation_long; scripts/run_long_validation.sh builds and runs it.
 option(SPH_LONG_VALIDATION "Build the long transom validation test" OFF)
