@@ -119,7 +119,7 @@ TEST(Stability, SoundSpeedSweep) {
 // artificial viscosity acts as nu = alpha h c0 / 8 (VALIDATION.md section 4), so a sweep of c0 at a
 // fixed alpha also sweeps the viscosity. With alpha c0 held at the default's (alpha = 0.02 at
 // c0 = 10 sqrt(g 2a)), c0 = 5, 10, 20, 40 sqrt(g 2a) differ only in compressibility, whose effect falls
-// like (U / c0)^2 (section 5). Check (proposed): from c0 = 10 on (the c0 >= 10 U of section 4) the
+// like (U / c0)^2 (section 5). Check (proposed): from c0 = 10 on (the c0 >= 10 sqrt(g H) of section 4) the
 // front Z(T) of successive c0 differs by less than a quarter particle spacing (dx / 4 = 1 / 80 in Z at
 // a/dx = 20; the front is the foremost particle, so this is below the probe's own resolution), and the
 // step from 5 to 10 changes it more than the step from 10 to 20 (the compressibility effect falls).
