@@ -18,7 +18,8 @@
 # Errors: hydrostatic tank, RMS of (p - rho0 g (H - y)) / (rho0 g H) in the interior; dam break, the RMS
 # relative front error against Martin & Moyce (which is no convergence reference: see VALIDATION.md),
 # and the RMS of Z(T) against the finest run (self-convergence) at the table's 15 times; transom,
-# |lambda/lambda0 - finest| and |a1/T - finest|.
+# |lambda/lambda0 - finest| and |a1/T - finest|, and each run against the physical bounds of
+# VALIDATION.md section 3 (lambda/lambda0 in [0.75, 1.05], a1/T in [0.5, 2], steepness <= 0.141).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 quick=0
@@ -172,6 +173,15 @@ if [ $transom -eq 1 ]; then
             "$out/transom_$r/metrics.csv" >"$out/transom_$r.metrics"
         echo "$fig" >"$out/transom_$r.fig"
         transom_done="$transom_done $r"
+    done
+    # The physical bounds of VALIDATION.md section 3, for every completed run.
+    for r in $transom_done; do
+        awk -F, -v r="$r" '{ m[$1] = $2 } END {
+            l = m["lambda_over_lambda0"]; a = m["a1_over_T"]; s = m["steepness"]
+            ok = (l != "" && l >= 0.75 && l <= 1.05 && a != "" && a >= 0.5 && a <= 2 && s != "" && s <= 0.141)
+            printf "  T/dx = %s: lambda/lambda0 %s in [0.75, 1.05], a1/T %s in [0.5, 2], steepness %s <= 0.141: %s\n",
+                r, l, a, s, ok ? "within the physical bounds" : "OUTSIDE the physical bounds" }' \
+            "$out/transom_$r/metrics.csv"
     done
     transom_finest=${transom_done##* }
     [ -n "$transom_finest" ] && read -r lf af <"$out/transom_$transom_finest.metrics"
