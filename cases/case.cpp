@@ -49,6 +49,7 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     if (o.boundary) s.boundary = *o.boundary;
     if (o.boundaryFloor) s.boundaryDensityFloor = *o.boundaryFloor;
     s.densityBand = checked(o.densityBand, "--density-band", 1e-4, 10.0, s.densityBand);
+    s.wallRepulsion = checked(o.wallRepulsion, "--wall-repulsion", 0.0, 1e6, s.wallRepulsion);
     if (o.filterInterval) {
         if (*o.filterInterval < 0) throw std::invalid_argument("--filter-interval must be >= 0 steps");
         s.filterInterval = *o.filterInterval;

@@ -36,12 +36,13 @@ struct RunOverrides {
     std::optional<int> filterInterval;       // [steps]
     std::optional<ViscosityModel> viscosity;
     std::optional<BoundaryModel> boundary;
-    std::optional<bool> boundaryFloor; // dynamic boundary: keep wall/body density >= rho0
-    std::optional<double> densityBand; // health monitor: allowed |rho/rho0 - 1| [-]
-    bool paperResolution = false;      // --resolution paper (cases that have one)
-    std::optional<double> froude;      // transom: Fn_T [-]
-    std::optional<double> draft;       // transom: T [m]
-    std::optional<double> ramp;        // transom: speed ramp [T / U]
+    std::optional<bool> boundaryFloor;   // dynamic boundary: keep wall/body density >= rho0
+    std::optional<double> densityBand;   // health monitor: allowed |rho/rho0 - 1| [-]
+    std::optional<double> wallRepulsion; // Monaghan's wall repulsion strength D [m^2/s^2], 0 = off
+    bool paperResolution = false;        // --resolution paper (cases that have one)
+    std::optional<double> froude;        // transom: Fn_T [-]
+    std::optional<double> draft;         // transom: T [m]
+    std::optional<double> ramp;          // transom: speed ramp [T / U]
 };
 
 // Something a case records while it runs (front position, wave cuts, ...), in CSV in the output folder.

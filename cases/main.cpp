@@ -55,6 +55,10 @@ int main(int argc, char** argv) {
     app.add_option("--output-interval", o.outputInterval,
                    "Simulated time between frames [s]; default: the case's");
     app.add_option("--alpha", o.alpha, "Artificial viscosity coefficient alpha [-]; default: the case's");
+    app.add_option(
+        "--wall-repulsion", o.wallRepulsion,
+        "Monaghan's repulsive force of wall/body particles on fluid closer than 0.8 dx, strength "
+        "D [m^2/s^2] (a safeguard for walls that hold suction, --boundary-floor off); default 0 = off");
     app.add_option("--boundary-viscosity", o.boundaryViscosity,
                    "Factor on alpha between fluid and wall/body particles [-], 0 = free-slip walls; "
                    "default: the case's");

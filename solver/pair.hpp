@@ -13,6 +13,8 @@ struct RateParams {
     Real alphaBoundary = 0.0;  // the same against wall and body particles [-]
     Real eps = 0.0;            // XSPH coefficient [-]
     Vec gravity = Vec::Zero(); // body force at this time [m/s^2]
+    Real repulsionD = 0.0;     // wall repulsion strength D [m^2/s^2] (solver/wall_repulsion.hpp)
+    Real repulsionR0sq = 0.0;  // wall repulsion range r0^2 [m^2]
 };
 
 // Read-only view of the particles for the terms.

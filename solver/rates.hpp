@@ -12,6 +12,7 @@ namespace sph {
 // A compile-time list of physics terms, each with a static accumulate(inputs, pair, accumulator).
 template <class... Terms> struct TermList {
     static constexpr bool empty = sizeof...(Terms) == 0;
+    template <class Term> using With = TermList<Terms..., Term>;
     static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& acc) {
         (Terms::accumulate(in, q, acc), ...);
     }

@@ -1,4 +1,5 @@
-// Instantiates the rates pass for each combination of viscosity model, XSPH switch and wall coupling.
+// Instantiates the rates pass for each combination of viscosity model, XSPH and wall-repulsion switches
+// and wall coupling.
 #include "solver/scheme.hpp"
 
 #include "solver/artificial_viscosity.hpp"
@@ -6,6 +7,7 @@
 #include "solver/momentum.hpp"
 #include "solver/rates.hpp"
 #include "solver/signal_speed.hpp"
+#include "solver/wall_repulsion.hpp"
 #include "solver/xsph.hpp"
 
 #include <type_traits>
@@ -28,53 +30,60 @@ constexpr bool wallsOnlyPush(WallCoupling c) {
 }
 
 // Boundary particles: continuity with the dynamic boundary; nothing with the extrapolated wall pressure,
-// whose pass sets their pressure before the rates.
-template <class Viscosity, bool withXsph, WallCoupling coupling> RatesFunction ratesFor() {
+// whose pass sets their pressure before the rates. Fluid particles: continuity, momentum, XSPH if on,
+// the signal speed, and the wall repulsion if on.
+template <class Viscosity, bool withXsph, bool withRepulsion, WallCoupling coupling>
+RatesFunction ratesFor() {
     constexpr bool dynamicBoundary =
         coupling == WallCoupling::DynamicFloored || coupling == WallCoupling::Dynamic;
     using BoundaryTerms = std::conditional_t<dynamicBoundary, TermList<Continuity>, TermList<>>;
     using Pressure = Momentum<Viscosity, wallsOnlyPush(coupling)>;
-    if constexpr (withXsph)
-        return &computeRates<CubicSplineKernel, TermList<Continuity, Pressure, Xsph, SignalSpeed>,
-                             BoundaryTerms>;
-    else
-        return &computeRates<CubicSplineKernel, TermList<Continuity, Pressure, SignalSpeed>, BoundaryTerms>;
+    using Base = std::conditional_t<withXsph, TermList<Continuity, Pressure, Xsph, SignalSpeed>,
+                                    TermList<Continuity, Pressure, SignalSpeed>>;
+    using FluidTerms = std::conditional_t<withRepulsion, typename Base::template With<WallRepulsion>, Base>;
+    return &computeRates<CubicSplineKernel, FluidTerms, BoundaryTerms>;
 }
 
-template <class Viscosity, bool withXsph> RatesFunction ratesFor(WallCoupling coupling) {
+template <class Viscosity, bool withXsph, bool withRepulsion> RatesFunction ratesFor(WallCoupling coupling) {
     switch (coupling) {
     case WallCoupling::DynamicFloored:
-        return ratesFor<Viscosity, withXsph, WallCoupling::DynamicFloored>();
+        return ratesFor<Viscosity, withXsph, withRepulsion, WallCoupling::DynamicFloored>();
     case WallCoupling::Dynamic:
-        return ratesFor<Viscosity, withXsph, WallCoupling::Dynamic>();
+        return ratesFor<Viscosity, withXsph, withRepulsion, WallCoupling::Dynamic>();
     case WallCoupling::ExtrapolatedFloored:
-        return ratesFor<Viscosity, withXsph, WallCoupling::ExtrapolatedFloored>();
+        return ratesFor<Viscosity, withXsph, withRepulsion, WallCoupling::ExtrapolatedFloored>();
     case WallCoupling::Extrapolated:
         break;
     }
-    return ratesFor<Viscosity, withXsph, WallCoupling::Extrapolated>();
+    return ratesFor<Viscosity, withXsph, withRepulsion, WallCoupling::Extrapolated>();
 }
 
-template <class Viscosity> RatesFunction ratesFor(bool withXsph, WallCoupling coupling) {
-    return withXsph ? ratesFor<Viscosity, true>(coupling) : ratesFor<Viscosity, false>(coupling);
+template <class Viscosity> RatesFunction ratesFor(bool withXsph, bool withRepulsion, WallCoupling coupling) {
+    if (withRepulsion)
+        return withXsph ? ratesFor<Viscosity, true, true>(coupling)
+                        : ratesFor<Viscosity, false, true>(coupling);
+    return withXsph ? ratesFor<Viscosity, true, false>(coupling)
+                    : ratesFor<Viscosity, false, false>(coupling);
 }
 
 } // namespace
 
 RatesFunction selectRatesFunction(const SolverSettings& s) {
     const bool withXsph = s.eps != 0.0;
+    const bool withRepulsion = s.wallRepulsion != 0.0;
     const bool dynamic = hasContinuity(s.boundary);
     const WallCoupling coupling =
         dynamic ? (s.boundaryDensityFloor ? WallCoupling::DynamicFloored : WallCoupling::Dynamic)
                 : (s.boundaryDensityFloor ? WallCoupling::ExtrapolatedFloored : WallCoupling::Extrapolated);
     switch (s.viscosity) {
     case ViscosityModel::None:
-        return ratesFor<NoViscosity>(withXsph, coupling);
+        return ratesFor<NoViscosity>(withXsph, withRepulsion, coupling);
     case ViscosityModel::Artificial:
         break;
     }
-    if (s.boundaryViscosity != 1.0) return ratesFor<ArtificialViscosityScaledAtWalls>(withXsph, coupling);
-    return ratesFor<ArtificialViscosity>(withXsph, coupling);
+    if (s.boundaryViscosity != 1.0)
+        return ratesFor<ArtificialViscosityScaledAtWalls>(withXsph, withRepulsion, coupling);
+    return ratesFor<ArtificialViscosity>(withXsph, withRepulsion, coupling);
 }
 
 std::string toString(ViscosityModel v) {

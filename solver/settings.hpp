@@ -11,6 +11,10 @@ namespace sph {
 
 enum class ViscosityModel { Artificial, None };
 
+// Range r0 of the wall repulsion / dx: above the dx/2 at which a fluid particle passes between two
+// surface particles, below the about 1 dx at which fluid rests against a wall.
+constexpr Real kWallRepulsionRange = 0.8;
+
 // How wall and body particles get their pressure.
 enum class BoundaryModel {
     Dynamic,               // the paper's dynamic boundary particles (Crespo et al. 2007): continuity
@@ -40,6 +44,9 @@ struct SolverSettings {
     // A wall never pulls: its pressure >= 0 (the dynamic boundary's density >= rho0, the extrapolated
     // pressure >= 0) and the pair pressure term against it >= 0. Off: walls hold suction.
     bool boundaryDensityFloor = true;
+    // Monaghan's repulsive force of wall and body particles on fluid closer than kWallRepulsionRange dx,
+    // of strength D [m^2/s^2] (solver/wall_repulsion.hpp); 0 = off (the term is left out of the pass).
+    Real wallRepulsion = 0.0;
     neighbors::Box domain{Vec::Zero(), Vec::Ones()}; // box of the neighbour grid [m]
 
     Real h() const { return hOverDx * dx; }

@@ -23,6 +23,7 @@ expect_error "cfl" --case dam_break --cfl 0
 expect_error "c0" --case dam_break --c0 5 --c0-factor 10
 expect_error "boundary" --case dam_break --boundary mirrored
 expect_error "boundary-viscosity" --case dam_break --boundary-viscosity -1
+expect_error "wall-repulsion" --case dam_break --wall-repulsion -1
 expect_error "boundary-floor" --case dam_break --boundary-floor maybe
 expect_error "no case" --end-time 1
 expect_error "not writable\|cannot create" --case dam_break --output /proc/sph_omp_out

@@ -185,6 +185,33 @@ TEST(Rates, FlooredExtrapolatedWallNeverPullsEither) {
 // A fluid particle approaching a wall particle at rho0 (no pressure): the only force is the artificial
 // viscosity, whose coefficient against walls is alpha times --boundary-viscosity: none at 0 (free slip),
 // half at 0.5, all at 1; between two fluid particles the factor does not apply.
+// Monaghan's (1994) wall repulsion (solver/wall_repulsion.hpp): a fluid particle at rest at r < r0 =
+// 0.8 dx from a wall or body particle, all at rho0 (no pressure), gets exactly
+// D [(r0/r)^12 - (r0/r)^4] r_ab / r^2; nothing beyond r0, nothing from a fluid particle, nothing with
+// D = 0 (the term is then left out of the pass).
+TEST(Rates, WallRepulsionPushesFluidOffCloseWallParticlesOnly) {
+    const Real dx = 0.01, D = 10.0;
+    auto accelerationOfFluid = [&](ParticleType other, Real distance, Real strength) {
+        ParticleSet ps;
+        ps.add(Vec(0.0, 0.0), Vec::Zero(), 1000.0, 1000.0 * dx * dx, ParticleType::Fluid);
+        ps.add(Vec(distance, 0.0), Vec::Zero(), 1000.0, 1000.0 * dx * dx, other);
+        SolverSettings s = freeSettings(dx);
+        s.wallRepulsion = strength;
+        Simulation sim(ps, s);
+        sim.evaluateRates(0.0);
+        return sim.particles().dvdt[indexOfId(sim.particles(), 0)];
+    };
+    const Real r = 0.5 * dx, q = kWallRepulsionRange * dx / r;
+    const Real expected = -D * (std::pow(q, 12.0) - std::pow(q, 4.0)) / r; // r_ab = (-r, 0)
+    ASSERT_LT(expected, 0.0);                                              // away from the wall at +x
+    EXPECT_NEAR(accelerationOfFluid(ParticleType::Wall, r, D).x(), expected, 1e-12 * -expected);
+    EXPECT_NEAR(accelerationOfFluid(ParticleType::Body, r, D).x(), expected, 1e-12 * -expected);
+    EXPECT_EQ(accelerationOfFluid(ParticleType::Wall, r, D).y(), 0.0);
+    EXPECT_EQ(accelerationOfFluid(ParticleType::Wall, 0.85 * dx, D), Vec::Zero());
+    EXPECT_EQ(accelerationOfFluid(ParticleType::Fluid, r, D), Vec::Zero());
+    EXPECT_EQ(accelerationOfFluid(ParticleType::Wall, r, 0.0), Vec::Zero());
+}
+
 TEST(Rates, BoundaryViscosityScalesTheViscosityAgainstWallsOnly) {
     const Real dx = 0.01;
     auto decelerationOfFluid = [&](ParticleType other, Real factor) {

@@ -11,10 +11,8 @@ using namespace sph;
 
 namespace {
 
-ParticleSet runDamBreak(int threads, int steps, BoundaryModel boundary) {
+ParticleSet runDamBreak(int threads, int steps, cases::RunOverrides o) {
     omp_set_num_threads(threads);
-    cases::RunOverrides o;
-    o.boundary = boundary;
     o.resolution = 12;
     o.filterInterval = 5; // the MLS filter runs too
     cases::CaseSetup setup = cases::findCase("dam_break")->make(o);
@@ -23,13 +21,9 @@ ParticleSet runDamBreak(int threads, int steps, BoundaryModel boundary) {
     return sim.particles();
 }
 
-} // namespace
-
-class Threads : public ::testing::TestWithParam<BoundaryModel> {};
-
-TEST_P(Threads, OneAndTwoThreadsGiveBitwiseIdenticalParticles) {
-    const ParticleSet one = runDamBreak(1, 120, GetParam());
-    const ParticleSet two = runDamBreak(2, 120, GetParam());
+void expectBitwiseIdentical(const cases::RunOverrides& o) {
+    const ParticleSet one = runDamBreak(1, 120, o);
+    const ParticleSet two = runDamBreak(2, 120, o);
     omp_set_num_threads(2);
     ASSERT_EQ(one.size(), two.size());
     ASSERT_EQ(one.id, two.id); // same order after the same reorders
@@ -42,7 +36,26 @@ TEST_P(Threads, OneAndTwoThreadsGiveBitwiseIdenticalParticles) {
     EXPECT_GT(maxSpeed, 0.01);
 }
 
+} // namespace
+
+class Threads : public ::testing::TestWithParam<BoundaryModel> {};
+
+TEST_P(Threads, OneAndTwoThreadsGiveBitwiseIdenticalParticles) {
+    cases::RunOverrides o;
+    o.boundary = GetParam();
+    expectBitwiseIdentical(o);
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryBoundary, Threads,
                          ::testing::Values(BoundaryModel::Dynamic, BoundaryModel::PressureExtrapolation,
                                            BoundaryModel::Combined),
                          [](const auto& param) { return toString(param.param); });
+
+// Walls that hold suction with the wall repulsion on (the pass with one more term).
+TEST(Threads, WallRepulsionGivesBitwiseIdenticalParticles) {
+    cases::RunOverrides o;
+    o.boundary = BoundaryModel::PressureExtrapolation;
+    o.boundaryFloor = false;
+    o.wallRepulsion = 1.0; // [m^2/s^2], about the square of the surge's speed
+    expectBitwiseIdentical(o);
+}
