@@ -15,7 +15,10 @@ template <bool scaledAtWalls> struct MonaghanViscosity {
     static Real pi(const RateInputs& in, const PairContext& q) {
         const Real cbar = 0.5 * (in.ps.c[q.a] + in.ps.c[q.b]);
         Real alpha = in.prm.alpha;
-        if constexpr (scaledAtWalls) alpha = in.ps.wall[q.b] != 0.0 ? in.prm.alphaBoundary : in.prm.alpha;
+        if constexpr (scaledAtWalls) { // both loaded first: no load under the condition, so it vectorises
+            const Real alphaWall = in.prm.alphaBoundary;
+            alpha = in.ps.wall[q.b] != 0.0 ? alphaWall : alpha;
+        }
         return q.mu < 0.0 ? -alpha * cbar * q.mu * q.rhobarInv : 0.0;
     }
 };
