@@ -2,17 +2,25 @@
 #include "cases/case.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace sph::cases {
 namespace {
 
+// A number as the user would write it (0.2, 1e+06), not std::to_string's 0.200000.
+std::string shortNumber(double x) {
+    std::ostringstream out;
+    out << x;
+    return out.str();
+}
+
 double checked(const std::optional<double>& v, const char* option, double lo, double hi, double fallback) {
     if (!v) return fallback;
     if (!std::isfinite(*v) || *v < lo || *v > hi)
-        throw std::invalid_argument(std::string(option) + " must be in [" + std::to_string(lo) + ", " +
-                                    std::to_string(hi) + "], got " + std::to_string(*v));
+        throw std::invalid_argument(std::string(option) + " must be in [" + shortNumber(lo) + ", " +
+                                    shortNumber(hi) + "], got " + shortNumber(*v));
     return *v;
 }
 
@@ -31,7 +39,7 @@ double resolvedResolution(const RunOverrides& o, double defaultResolution) {
     if (!o.resolution) return defaultResolution;
     if (!std::isfinite(*o.resolution) || *o.resolution < 2.0 || *o.resolution > 5000.0)
         throw std::invalid_argument("--resolution must be in [2, 5000] particles, got " +
-                                    std::to_string(*o.resolution));
+                                    shortNumber(*o.resolution));
     return *o.resolution;
 }
 
