@@ -73,10 +73,7 @@ int main(int argc, char** argv) {
     app.add_option("--viscosity", o.viscosity,
                    "Viscosity model: artificial (Monaghan) or none; default artificial")
         ->transform(CLI::CheckedTransformer(viscosityNames, CLI::ignore_case));
-    const std::map<std::string, sph::BoundaryModel> boundaryNames{
-        {"dynamic", sph::BoundaryModel::Dynamic},
-        {"extrapolated", sph::BoundaryModel::PressureExtrapolation},
-        {"combined", sph::BoundaryModel::Combined}};
+    const std::map<std::string, sph::BoundaryModel> boundaryNames = sph::boundaryModelsByName();
     app.add_option(
            "--boundary", o.boundary,
            "Wall/body pressure: dynamic (the paper's dynamic boundary particles: density by "

@@ -102,4 +102,12 @@ std::string toString(BoundaryModel b) {
     return "combined";
 }
 
+std::map<std::string, BoundaryModel> boundaryModelsByName() {
+    std::map<std::string, BoundaryModel> names;
+    for (BoundaryModel b :
+         {BoundaryModel::Dynamic, BoundaryModel::PressureExtrapolation, BoundaryModel::Combined})
+        names[toString(b)] = b;
+    return names;
+}
+
 } // namespace sph

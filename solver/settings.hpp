@@ -5,6 +5,7 @@
 #include "solver/equation_of_state.hpp"
 #include "solver/types.hpp"
 
+#include <map>
 #include <string>
 
 namespace sph {
@@ -54,5 +55,7 @@ struct SolverSettings {
 
 std::string toString(ViscosityModel v);
 std::string toString(BoundaryModel b);
+// Every boundary model by its toString name, for the command lines.
+std::map<std::string, BoundaryModel> boundaryModelsByName();
 
 } // namespace sph

@@ -13,11 +13,11 @@ namespace sph {
 struct WallRepulsion {
     static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& acc) {
         const Real r0sq = in.prm.repulsionR0sq;
-        const Real r2 = q.r2 > 0.0625 * r0sq ? q.r2 : 0.0625 * r0sq;
-        const Real s = r0sq / r2; // (r0/r)^2
+        const Real invR2 = 1.0 / (q.r2 > 0.0625 * r0sq ? q.r2 : 0.0625 * r0sq); // one division per pair
+        const Real s = r0sq * invR2;                                            // (r0/r)^2
         const Real s2 = s * s;
         const Real inRange = q.r2 < r0sq ? 1.0 : 0.0; // no load under the condition: the loop vectorises
-        const Real f = inRange * in.ps.wall[q.b] * in.prm.repulsionD * (s2 * s2 * s2 - s2) / r2;
+        const Real f = inRange * in.ps.wall[q.b] * in.prm.repulsionD * (s2 * s2 * s2 - s2) * invR2;
         acc.dvx += f * q.rx;
         acc.dvy += f * q.ry;
     }

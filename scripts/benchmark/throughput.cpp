@@ -115,10 +115,7 @@ int main(int argc, char** argv) {
     app.add_option("--repeats", repeats, "Timed blocks; the median is reported [-]")
         ->check(CLI::Range(1, 100));
     app.add_option("--csv", csv, "Append one row to this CSV file (header written if new)");
-    std::map<std::string, BoundaryModel> boundaryNames;
-    for (BoundaryModel b :
-         {BoundaryModel::Dynamic, BoundaryModel::PressureExtrapolation, BoundaryModel::Combined})
-        boundaryNames[toString(b)] = b;
+    const std::map<std::string, BoundaryModel> boundaryNames = boundaryModelsByName();
     std::optional<BoundaryModel> boundary;
     app.add_option("--boundary", boundary,
                    "Wall/body pressure model [default: the case's]; the CSV's case "
@@ -162,11 +159,11 @@ int main(int argc, char** argv) {
         // Pairs of the rates pass: fluid particles, and boundary particles where they take continuity.
         const ParticleSet& ps = sim.particles();
         const std::vector<int> counts = neighbors::countNeighbors(sim.grid(), ps.r, sim.kernel().radius());
-        const bool dynamic = hasContinuity(sim.settings().boundary);
+        const bool boundaryPairs = hasContinuity(sim.settings().boundary);
         double pairs = 0.0, passParticles = 0.0, fluid = 0.0;
         for (int a = 0; a < n; ++a) {
             fluid += ps.isFluid(a);
-            if (!ps.isFluid(a) && !dynamic) continue;
+            if (!ps.isFluid(a) && !boundaryPairs) continue;
             pairs += counts[a];
             passParticles += 1.0;
         }
