@@ -7,30 +7,29 @@
 #include <string>
 
 namespace sph::cases {
-namespace {
 
-// A number as the user would write it (0.2, 1e+06), not std::to_string's 0.200000.
 std::string shortNumber(double x) {
     std::ostringstream out;
     out << x;
     return out.str();
 }
 
-double checked(const std::optional<double>& v, const char* option, double lo, double hi, double fallback) {
+double checkedOption(const std::optional<double>& v, const char* option, double lo, double hi, double fallback,
+                     const char* unit) {
     if (!v) return fallback;
     if (!std::isfinite(*v) || *v < lo || *v > hi)
         throw std::invalid_argument(std::string(option) + " must be in [" + shortNumber(lo) + ", " +
-                                    shortNumber(hi) + "], got " + shortNumber(*v));
+                                    shortNumber(hi) + "]" + (unit ? std::string(" ") + unit : "") + ", got " +
+                                    shortNumber(*v));
     return *v;
 }
-
-} // namespace
 
 void checkCaseOptions(const CaseInfo& info, const RunOverrides& o) {
     if (o.froude && !info.takesFroude)
         throw std::invalid_argument("--froude applies to the case 'transom', not to '" + info.name + "'");
     if (o.draft && !info.takesDraft) throw std::invalid_argument("case '" + info.name + "' takes no --draft");
     if (o.ramp && !info.takesRamp) throw std::invalid_argument("case '" + info.name + "' takes no --ramp");
+    if (o.window && !info.takesWindow) throw std::invalid_argument("case '" + info.name + "' takes no --window");
     if (o.paperResolution && !info.hasPaperResolution)
         throw std::invalid_argument("case '" + info.name + "' has no paper resolution");
 }
@@ -45,25 +44,25 @@ double resolvedResolution(const RunOverrides& o, double defaultResolution) {
 
 void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     SolverSettings& s = setup.settings;
-    s.alpha = checked(o.alpha, "--alpha", 0.0, 10.0, s.alpha);
+    s.alpha = checkedOption(o.alpha, "--alpha", 0.0, 10.0, s.alpha);
     s.boundaryViscosity =
-        checked(o.boundaryViscosity, "--boundary-viscosity", 0.0, 10.0, s.boundaryViscosity);
-    s.cfl = checked(o.cfl, "--cfl", 1e-4, 10.0, s.cfl);
-    s.eps = checked(o.eps, "--eps", 0.0, 1.0, s.eps);
+        checkedOption(o.boundaryViscosity, "--boundary-viscosity", 0.0, 10.0, s.boundaryViscosity);
+    s.cfl = checkedOption(o.cfl, "--cfl", 1e-4, 10.0, s.cfl);
+    s.eps = checkedOption(o.eps, "--eps", 0.0, 1.0, s.eps);
     if (o.c0 && o.c0Factor) throw std::invalid_argument("--c0 and --c0-factor exclude each other");
-    if (o.c0Factor) s.eos.c0 = checked(o.c0Factor, "--c0-factor", 0.1, 1000.0, 0.0) * setup.referenceSpeed;
-    s.eos.c0 = checked(o.c0, "--c0", 1e-3, 1e6, s.eos.c0);
+    if (o.c0Factor) s.eos.c0 = checkedOption(o.c0Factor, "--c0-factor", 0.1, 1000.0, 0.0) * setup.referenceSpeed;
+    s.eos.c0 = checkedOption(o.c0, "--c0", 1e-3, 1e6, s.eos.c0);
     if (o.viscosity) s.viscosity = *o.viscosity;
     if (o.boundary) s.boundary = *o.boundary;
     if (o.boundaryFloor) s.boundaryDensityFloor = *o.boundaryFloor;
-    s.densityBand = checked(o.densityBand, "--density-band", 1e-4, 10.0, s.densityBand);
-    s.wallRepulsion = checked(o.wallRepulsion, "--wall-repulsion", 0.0, 1e6, s.wallRepulsion);
+    s.densityBand = checkedOption(o.densityBand, "--density-band", 1e-4, 10.0, s.densityBand);
+    s.wallRepulsion = checkedOption(o.wallRepulsion, "--wall-repulsion", 0.0, 1e6, s.wallRepulsion);
     if (o.filterInterval) {
         if (*o.filterInterval < 0) throw std::invalid_argument("--filter-interval must be >= 0 steps");
         s.filterInterval = *o.filterInterval;
     }
-    setup.endTime = checked(o.endTime, "--end-time", 0.0, 1e6, setup.endTime);
-    setup.outputInterval = checked(o.outputInterval, "--output-interval", 1e-9, 1e6, setup.outputInterval);
+    setup.endTime = checkedOption(o.endTime, "--end-time", 0.0, 1e6, setup.endTime);
+    setup.outputInterval = checkedOption(o.outputInterval, "--output-interval", 1e-9, 1e6, setup.outputInterval);
 }
 
 } // namespace sph::cases

@@ -43,6 +43,7 @@ struct RunOverrides {
     std::optional<double> froude;        // transom: Fn_T [-]
     std::optional<double> draft;         // transom: T [m]
     std::optional<double> ramp;          // transom: speed ramp [T / U]
+    std::optional<double> window;        // transom: travel during the averaging window [lambda0]
 };
 
 // Something a case records while it runs (front position, wave cuts, ...), in CSV in the output folder.
@@ -87,6 +88,7 @@ struct CaseInfo {
     bool takesFroude = false;        // accepts --froude
     bool takesDraft = false;         // accepts --draft
     bool takesRamp = false;          // accepts --ramp
+    bool takesWindow = false;        // accepts --window
     bool hasPaperResolution = false; // accepts --resolution paper
 };
 
@@ -97,6 +99,14 @@ void checkCaseOptions(const CaseInfo& info, const RunOverrides& o);
 // resolution-dependent parts the case has already built; checks ranges and throws
 // std::invalid_argument naming the option.
 void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup);
+
+// A number as the user would write it (0.2, 1e+06), not std::to_string's 0.200000.
+std::string shortNumber(double x);
+
+// The option's value if given, else `fallback`; throws naming the option (and the range's unit, if any)
+// unless it lies in [lo, hi].
+double checkedOption(const std::optional<double>& v, const char* option, double lo, double hi, double fallback,
+                     const char* unit = nullptr);
 
 // Resolution to use: the override if given (checked positive), else the default.
 double resolvedResolution(const RunOverrides& o, double defaultResolution);

@@ -43,14 +43,17 @@ int main(int argc, char** argv) {
     std::string resolution;
     app.add_option("--resolution", resolution,
                    "Particles across the case's reference length (see the case list) [-], or 'paper' for the "
-                   "transom (about 480,000 particles, with --boundary combined unless given); default: the "
-                   "case's");
+                   "transom (about 480,000 particles); default: the case's");
     app.add_option("--froude", o.froude,
                    "Transom: draft Froude number Fn_T = U / sqrt(g T) [-]; default 2.5");
     app.add_option("--draft", o.draft, "Transom: draft T [m]; default 1");
     app.add_option("--ramp", o.ramp,
                    "Transom: time over which the body's speed ramps from 0 to U, (1 - cos) / 2 [T/U]; "
                    "default 5");
+    app.add_option("--window", o.window,
+                   "Transom: the body's travel during the averaging window of the wake's statistics "
+                   "[lambda0] (the tank grows with it); default 3 below Fn_T = 2.25 (an intermittently wet "
+                   "transom), else 2");
     app.add_option("--end-time", o.endTime, "Simulated time to run [s]; default: the case's");
     app.add_option("--output-interval", o.outputInterval,
                    "Simulated time between frames [s]; default: the case's");
@@ -58,7 +61,8 @@ int main(int argc, char** argv) {
     app.add_option(
         "--wall-repulsion", o.wallRepulsion,
         "Monaghan's repulsive force of wall/body particles on fluid closer than 0.8 dx, strength "
-        "D [m^2/s^2] (a safeguard for walls that hold suction, --boundary-floor off); default 0 = off");
+        "D [m^2/s^2] (a safeguard for walls that hold suction, --boundary-floor off), 0 = off; default: "
+        "the case's (transom g T, the others 0)");
     app.add_option("--boundary-viscosity", o.boundaryViscosity,
                    "Factor on alpha between fluid and wall/body particles [-], 0 = free-slip walls; "
                    "default: the case's");

@@ -76,6 +76,11 @@ double TransomLayout::transomX(double t) const {
     return transomStart + rampDistance(U, rampTime, std::max(t, 0.0));
 }
 
+double windowLengthsOf(const TransomParams& p) {
+    if (p.windowLengths > 0.0) return p.windowLengths;
+    return p.froude < 2.25 ? 3.0 : 2.0;
+}
+
 TransomLayout transomLayout(const TransomParams& p) {
     TransomLayout L;
     L.T = p.draft;
@@ -87,7 +92,7 @@ TransomLayout transomLayout(const TransomParams& p) {
     L.transomStart = snapToLattice(p.startGap * L.lambda0, L.dx);
     L.rampTime = p.rampTime * L.T / L.U;
     L.windowStart = L.rampTime + p.developLengths * L.lambda0 / L.U;
-    L.endTime = L.windowStart + p.windowLengths * L.lambda0 / L.U;
+    L.endTime = L.windowStart + windowLengthsOf(p) * L.lambda0 / L.U;
     const double bowAtEnd = L.transomX(L.endTime) + p.bodyLength * L.T;
     L.tankLength = snapToLattice(bowAtEnd + p.aheadGap * L.lambda0, L.dx);
     return L;
@@ -106,6 +111,10 @@ bool deepInsideTransomBody(const TransomParams& p, const TransomLayout& L, const
     return insideTransomBody(p, L.T, r.x() - L.transomX(t), r.y(), 0.5 * L.dx);
 }
 
+double effectiveReynoldsNumber(double U, double T, double h, double alpha, double c0) {
+    return 8.0 * U * T / (alpha * h * c0);
+}
+
 double transomFluidArea(const TransomParams& p) {
     TransomParams unit = p;
     unit.draft = 1.0;
@@ -116,21 +125,14 @@ double transomFluidArea(const TransomParams& p) {
 }
 
 CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::string& name) {
-    if (o.froude) {
-        if (!std::isfinite(*o.froude) || *o.froude < 0.5 || *o.froude > 6.0)
-            throw std::invalid_argument("--froude must be in [0.5, 6], got " + std::to_string(*o.froude));
-        p.froude = *o.froude;
-    }
+    p.froude = checkedOption(o.froude, "--froude", 0.5, 6.0, p.froude);
     if (o.draft) {
         if (!std::isfinite(*o.draft) || *o.draft <= 0.0 || *o.draft > 100.0)
-            throw std::invalid_argument("--draft must be in (0, 100] m, got " + std::to_string(*o.draft));
+            throw std::invalid_argument("--draft must be in (0, 100] m, got " + shortNumber(*o.draft));
         p.draft = *o.draft;
     }
-    if (o.ramp) {
-        if (!std::isfinite(*o.ramp) || *o.ramp < 0.0 || *o.ramp > 200.0)
-            throw std::invalid_argument("--ramp must be in [0, 200] T/U, got " + std::to_string(*o.ramp));
-        p.rampTime = *o.ramp;
-    }
+    p.rampTime = checkedOption(o.ramp, "--ramp", 0.0, 200.0, p.rampTime, "T/U");
+    p.windowLengths = checkedOption(o.window, "--window", 0.25, 20.0, windowLengthsOf(p), "lambda0");
     p.resolution = o.paperResolution ? std::sqrt(kPaperParticles / transomFluidArea(p))
                                      : resolvedResolution(o, p.resolution);
     const TransomLayout L = transomLayout(p);
@@ -148,10 +150,14 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     s.domain = {Vec(-margin, -L.depth - margin), Vec(L.tankLength + margin, wallTop + 3.0 * L.T)};
     setup.endTime = L.endTime;
     setup.outputInterval = p.outputInterval * L.T / L.U;
-    // At the paper's resolution the dynamic boundary lets fluid in at the stem (Fn_T = 2.5, t = 1.49 s:
-    // the stem's particles, which the flow runs past, stay at 0 beside fluid at the stagnation
-    // pressure); the combined boundary carries that pressure (README, "The transom stern").
-    if (o.paperResolution) s.boundary = BoundaryModel::Combined;
+    // Walls and body hold suction (pressure extrapolated from the fluid, Adami et al. 2012, not floored),
+    // so the water can stay on the body's flat bottom and the Fn_T = 2 transom is partly wet, and
+    // Monaghan's repulsion keeps the fluid out of the body, which the suction alone let in (with the
+    // dynamic boundary both transoms were dry, and at the paper's resolution fluid got in at the bow's
+    // stem; README, "The transom's walls").
+    s.boundary = BoundaryModel::PressureExtrapolation;
+    s.boundaryDensityFloor = false;
+    s.wallRepulsion = p.wallRepulsion * L.g * L.T;
     applyCommonOverrides(o, setup);
 
     const TaitEos eos = s.eos;
@@ -180,6 +186,7 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     if (name == kGenericName) setup.configKeys.emplace_back("froude", p.froude);
     setup.configKeys.emplace_back("draft", p.draft);
     setup.configKeys.emplace_back("ramp", p.rampTime);
+    setup.configKeys.emplace_back("window", p.windowLengths);
 
     std::ostringstream note;
     note << std::setprecision(4) << "Fn_T = " << p.froude << ", T = " << L.T << " m, U = " << L.U
@@ -187,7 +194,7 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
          << " lambda0; body " << p.bodyLength << " T long (sloped bow " << p.bowLength << " T), freeboard "
          << p.freeboard << " T; tank " << L.tankLength / L.T << " T x depth " << L.depth / L.T << " T; ramp "
          << p.rampTime << " T/U; window " << L.windowStart << "-" << L.endTime
-         << " s; effective Reynolds number 0.8 (T/h)/alpha = " << 0.8 * (L.T / s.h()) / s.alpha;
+         << " s; effective Reynolds number U T / nu = " << effectiveReynoldsNumber(L.U, L.T, s.h(), s.alpha, s.eos.c0);
     setup.notes.push_back(note.str());
     return setup;
 }
@@ -196,7 +203,7 @@ namespace {
 
 CaseInfo transomInfo(const std::string& name, const std::string& description, double froude) {
     CaseInfo info{name, description,
-                  "particles across the draft T, or 'paper' (about 480,000 particles, combined boundary)",
+                  "particles across the draft T, or 'paper' (about 480,000 particles)",
                   [name, froude](const RunOverrides& o) {
                       TransomParams p;
                       p.froude = froude;
@@ -206,6 +213,7 @@ CaseInfo transomInfo(const std::string& name, const std::string& description, do
     info.takesFroude = name == kGenericName;
     info.takesDraft = true;
     info.takesRamp = true;
+    info.takesWindow = true;
     info.hasPaperResolution = true;
     return info;
 }

@@ -12,7 +12,7 @@ namespace sph::cases {
 struct TransomParams {
     double froude = 2.5;                 // Fn_T = U / sqrt(g T) [-]
     double draft = 1.0;                  // T [m]
-    double resolution = 4.0;             // particles across the draft, T / dx [-]
+    double resolution = 3.0;             // particles across the draft, T / dx [-]
     double bodyLength = 10.0;            // body length L_b / T, transom to bow
     double bowLength = 3.0;              // length of the sloped bow / T: the bottom rises from -T to 0
     double freeboard = 4.0;              // body top above still water / T (run-up U^2/2g 3.1 T, Fn 2.5)
@@ -20,7 +20,7 @@ struct TransomParams {
     double rampTime = 5.0;               // speed ramp (1 - cos) / 2 over this time [T / U]
     double startGap = 0.25;              // initial transom distance from the back wall / lambda0
     double developLengths = 6.0;         // travel after the ramp before the window / lambda0 (wake 3 lambda0)
-    double windowLengths = 1.0;          // travel during the averaging window / lambda0
+    double windowLengths = 0.0;          // travel during the averaging window / lambda0; 0: windowLengthsOf
     double aheadGap = 0.5;               // room ahead of the bow at the end / lambda0
     double wakeLengths = 3.0;            // stations from xi = 0 to this / lambda0
     double stationSpacing = 0.5;         // station spacing / T
@@ -28,6 +28,7 @@ struct TransomParams {
     double outputInterval = 2.5;         // frame interval [T / U]
     double c0Factor = 10.0;              // c0 / U [-]
     double alpha = 0.02;                 // artificial viscosity [-]
+    double wallRepulsion = 1.0;          // Monaghan's wall repulsion strength D / (g T) [-]
 };
 
 // Sizes and times derived from the parameters, in SI units.
@@ -51,6 +52,12 @@ struct TransomLayout {
 
 TransomLayout transomLayout(const TransomParams& p);
 
+// The averaging window's travel / lambda0: p.windowLengths if set, else 3 below Fn_T = 2.25 and 2 above.
+// Below about 2.2-2.3 no steady dry-transom flow exists (VALIDATION.md section 3): the transom is wet
+// in bursts of 1-3 s that a window of 1 lambda0 (4 s at Fn_T = 2) samples by chance (dry 28% in one
+// run, 78% in one with D 2% larger; 95% over 3 lambda0; README).
+double windowLengthsOf(const TransomParams& p);
+
 // The body outline: x in [transom, transom + L_b], y from the bottom (-T, rising linearly to 0 over
 // the bow) to the freeboard. True if (x, y) relative to the transom's x lies within it, shrunk by `inset`.
 bool insideTransomBody(const TransomParams& p, double T, double xRel, double y, double inset);
@@ -65,6 +72,10 @@ struct RunOverrides;
 // The transom case for these parameters (the resolution and Froude number of p, unless the
 // overrides set them), named `name`.
 CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::string& name);
+
+// The effective Reynolds number U T / nu of the artificial viscosity, nu = alpha h c0 / 8 in 2D
+// (Monaghan 2005; VALIDATION.md section 4): 0.8 (T/h) / alpha when c0 = 10 U.
+double effectiveReynoldsNumber(double U, double T, double h, double alpha, double c0);
 
 // Fluid area [T^2] of the initial tank (for sizing runs, e.g. the paper's 480,000 particles).
 double transomFluidArea(const TransomParams& p);

@@ -125,6 +125,7 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
     r.windowSamples = static_cast<int>(window_.size());
     r.profile = timeStatistics(xi_, window_);
     r.crests = analyseCrests(r.profile, layout_.lambda0);
+    r.halves = crestsOfHalves(xi_, window_, layout_.lambda0);
     int dry = 0;
     double wettedSum = 0.0;
     for (double w : windowWetted_) {
@@ -147,6 +148,8 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
         {"window_samples", r.windowSamples},
         {"crests_found", c.found ? 1.0 : 0.0},
         {"a1_over_T", c.a1 / T},
+        {"a1_first_half_over_T", r.halves.first.a1 / T},
+        {"a1_second_half_over_T", r.halves.second.a1 / T},
         {"xi1_over_lambda0", c.xi1 / layout_.lambda0},
         {"trough_over_T", c.trough / T},
         {"a2_over_T", c.a2 / T},
@@ -154,6 +157,8 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
         {"slope1", c.slope1},
         {"slope2", c.slope2},
         {"lambda_over_lambda0", r.lambdaOverLambda0},
+        {"lambda_first_half_over_lambda0", r.halves.first.lambda / layout_.lambda0},
+        {"lambda_second_half_over_lambda0", r.halves.second.lambda / layout_.lambda0},
         {"lambda_depth_over_lambda0", layout_.lambdaDepth / layout_.lambda0},
         {"steepness", c.steepness},
         {"max_rms_over_T", c.maxRms / T},
@@ -168,13 +173,16 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
     std::ofstream(dir_ / "metrics.csv") << csv.str();
 
     summary << std::setprecision(3) << "transom Fn_T = " << p_.froude << ", T/dx = " << p_.resolution
-            << ", effective Reynolds number 0.8 (T/h)/alpha = " << 0.8 * (T / h_) / sim.settings().alpha
+            << ", effective Reynolds number U T / nu = "
+            << effectiveReynoldsNumber(layout_.U, T, h_, sim.settings().alpha, sim.settings().eos.c0)
             << ", window " << layout_.windowStart << "-" << layout_.endTime << " s (" << r.windowSamples
             << " samples):\n"
-            << "  first crest a1/T = " << c.a1 / T << " at xi = " << c.xi1 / layout_.lambda0
+            << "  first crest a1/T = " << c.a1 / T << " (window's halves " << r.halves.first.a1 / T << ", "
+            << r.halves.second.a1 / T << ") at xi = " << c.xi1 / layout_.lambda0
             << " lambda0, second a2/T = " << c.a2 / T << " at " << c.xi2 / layout_.lambda0
             << " lambda0, trough " << c.trough / T << " T, slopes " << c.slope1 << ", " << c.slope2 << "\n"
-            << "  lambda/lambda0 = " << r.lambdaOverLambda0 << " (linear finite-depth "
+            << "  lambda/lambda0 = " << r.lambdaOverLambda0 << " (halves " << r.halves.first.lambda / layout_.lambda0
+            << ", " << r.halves.second.lambda / layout_.lambda0 << "; linear finite-depth "
             << layout_.lambdaDepth / layout_.lambda0 << "), steepness " << c.steepness
             << ", max RMS(eta)/T = " << c.maxRms / T << " at xi = " << c.xiMaxRms / T << " T\n"
             << "  transom dry " << 100.0 * r.dryFraction << "% of the window, mean wetted height "

@@ -14,6 +14,9 @@ namespace sph::cases {
 
 struct TransomResults {
     CrestMetrics crests;
+    // The same from each half of the window alone: their spread is a measure of the statistical
+    // uncertainty of the window's means (an unsteady wake over a window of a few periods).
+    HalvesCrests halves;
     WakeProfile profile;
     double dryFraction = 0.0;      // fraction of window samples with a dry transom face [-]
     double meanWettedHeight = 0.0; // time mean over the window of the wetted face height [m]

@@ -71,6 +71,13 @@ CrestMetrics analyseCrests(const WakeProfile& p, double lambda0) {
     return m;
 }
 
+HalvesCrests crestsOfHalves(const std::vector<double>& xi, const std::vector<std::vector<double>>& samples,
+                            double lambda0) {
+    const auto middle = samples.begin() + static_cast<std::ptrdiff_t>(samples.size() / 2);
+    return {analyseCrests(timeStatistics(xi, {samples.begin(), middle}), lambda0),
+            analyseCrests(timeStatistics(xi, {middle, samples.end()}), lambda0)};
+}
+
 double finiteDepthWavelength(double lambda0, double depth) {
     double lambda = lambda0;
     for (int k = 0; k < 200; ++k) lambda = lambda0 * std::tanh(2.0 * M_PI * depth / lambda);

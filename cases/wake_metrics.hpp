@@ -33,6 +33,14 @@ struct CrestMetrics {
 
 CrestMetrics analyseCrests(const WakeProfile& p, double lambda0);
 
+// The crests of the mean profile of each half of the samples (the first half has the odd sample, if
+// any, in the second): their spread measures the statistical uncertainty of the window's means.
+struct HalvesCrests {
+    CrestMetrics first, second;
+};
+HalvesCrests crestsOfHalves(const std::vector<double>& xi, const std::vector<std::vector<double>>& samples,
+                            double lambda0);
+
 // Linear finite-depth wavelength: lambda = lambda0 tanh(2 pi d / lambda), by fixed-point iteration.
 double finiteDepthWavelength(double lambda0, double depth);
 

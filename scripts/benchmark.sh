@@ -54,8 +54,8 @@ bench() {
 for case in dam_break transom_fn2.5; do
     for entry in "${sizes[@]}"; do bench "$case" "$entry"; done
 done
-# The paper resolution's configuration: the transom with the combined boundary at the largest size.
-bench transom_fn2.5 "${sizes[-1]}" --boundary combined
+# For comparison, the transom with the paper's dynamic boundary (no wall pass) at the largest size.
+bench transom_fn2.5 "${sizes[-1]}" --boundary dynamic --boundary-floor on --wall-repulsion 0
 
 # The table: one line per case and size, the 2-thread figures with the speed-up over 1 thread.
 awk -F, '

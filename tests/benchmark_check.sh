@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The benchmark's quick mode runs and writes one CSV row per configuration (dam break, transom, transom
-# with the combined boundary) and thread count, every figure a finite positive number (the shares may
-# be 0, but the combined boundary's wall-pressure share is positive). Not a timing test: no figure is
+# with the dynamic boundary) and thread count, every figure a finite positive number (the shares may
+# be 0, but the transom's own walls, extrapolated from the fluid, spend time in their wall pass). Not a timing test: no figure is
 # compared to a target.
 set -euo pipefail
 exe="$1"
@@ -21,11 +21,11 @@ NR == 1 { cols = NF; for (i = 1; i <= NF; ++i) { name[i] = $i; if ($i == "wall_p
         }
     }
     seen[$1 " " $4] = 1
-    if ($1 ~ /combined/ && $col_wallp + 0 <= 0) { print "row " NR ": the combined boundary spent no time in its wall pass"; bad = 1 }
+    if ($1 == "transom_fn2.5" && $col_wallp + 0 <= 0) { print "row " NR ": the transom spent no time in its wall pass"; bad = 1 }
 }
 END {
     if (rows != 6) { print rows " rows, expected 6 (3 configurations x 2 thread counts)"; bad = 1 }
-    split("dam_break transom_fn2.5 transom_fn2.5/combined", configs, " ")
+    split("dam_break transom_fn2.5 transom_fn2.5/dynamic", configs, " ")
     for (c in configs) for (t = 1; t <= 2; ++t)
         if (!((configs[c] " " t) in seen)) { print "missing " configs[c] " at " t " thread(s)"; bad = 1 }
     exit bad

@@ -45,19 +45,22 @@ else
 fi
 # The transom's own options are part of its config.toml too.
 if (cd "$tmp" && "$exe" --case transom --froude 3 --draft 0.5 --resolution 2 --end-time 0.001 \
-        --boundary extrapolated --boundary-viscosity 0.5 --boundary-floor off --ramp 7.5 --output tr1 >/dev/null &&
+        --boundary extrapolated --boundary-viscosity 0.5 --boundary-floor off --ramp 7.5 --window 1.5 --output tr1 >/dev/null &&
     "$exe" --config tr1/config.toml --output tr2 >/dev/null) &&
     grep -q "^froude = 3$" "$tmp/tr2/config.toml" && grep -q "^draft = 0.5$" "$tmp/tr2/config.toml" &&
     grep -q '^boundary = "extrapolated"$' "$tmp/tr2/config.toml" &&
     grep -q "^boundary-viscosity = 0.5$" "$tmp/tr2/config.toml" &&
-    grep -q '^boundary-floor = "off"$' "$tmp/tr2/config.toml" && grep -q "^ramp = 7.5$" "$tmp/tr2/config.toml"; then
-    echo "ok: transom --froude/--draft/--boundary/--boundary-viscosity/--boundary-floor/--ramp rerun from config.toml"
+    grep -q '^boundary-floor = "off"$' "$tmp/tr2/config.toml" && grep -q "^ramp = 7.5$" "$tmp/tr2/config.toml" &&
+    grep -q "^window = 1.5$" "$tmp/tr2/config.toml"; then
+    echo "ok: transom --froude/--draft/--boundary/--boundary-viscosity/--boundary-floor/--ramp/--window rerun from config.toml"
 else
-    echo "FAIL: transom config.toml lost --froude, --draft, --boundary, --boundary-viscosity, --boundary-floor or --ramp"; fail=1
+    echo "FAIL: transom config.toml lost --froude, --draft, --boundary, --boundary-viscosity, --boundary-floor, --ramp or --window"; fail=1
 fi
 expect_error "froude" --case transom_fn2 --froude 3
 expect_error "ramp" --case dam_break --ramp 5
 expect_error "ramp" --case transom_fn2 --ramp -1
+expect_error "window" --case dam_break --window 2
+expect_error "window" --case transom_fn2 --window 0.1
 expect_error "density-band" --case dam_break --density-band 0
 # A run far above the CFL limit is stopped by the health monitor: exit 1, one line with the cause.
 err=$(cd "$tmp" && "$exe" --case dam_break --resolution 10 --cfl 3 --end-time 0.5 --output unstable 2>&1 >/dev/null); rc=$?

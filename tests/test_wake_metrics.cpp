@@ -72,6 +72,29 @@ TEST(WakeMetrics, CrestsOfASyntheticWake) {
     EXPECT_DOUBLE_EQ(m.xiMaxRms, 10.0);
 }
 
+// Each half of the window gets its own crests: the first three samples a wave of amplitude 0.5, the
+// last four one of 1.5 (seven samples: the odd one goes to the second half); the whole window's
+// crest is their mean, 1.07.
+TEST(WakeMetrics, CrestsOfEachHalfOfTheWindow) {
+    const double lambda0 = 25.0, lambda = 22.0;
+    std::vector<double> xi;
+    for (double x = 0; x <= 3 * lambda0; x += 0.5) xi.push_back(x);
+    std::vector<std::vector<double>> samples;
+    for (int k = 0; k < 7; ++k) {
+        const double a = k < 3 ? 0.5 : 1.5;
+        std::vector<double> row;
+        for (double x : xi) row.push_back(-a * std::cos(2 * M_PI * x / lambda));
+        samples.push_back(row);
+    }
+    const HalvesCrests h = crestsOfHalves(xi, samples, lambda0);
+    ASSERT_TRUE(h.first.found);
+    ASSERT_TRUE(h.second.found);
+    EXPECT_NEAR(h.first.a1, 0.5, 0.01);
+    EXPECT_NEAR(h.second.a1, 1.5, 0.01);
+    EXPECT_NEAR(h.first.lambda, lambda, 0.5);
+    EXPECT_NEAR(analyseCrests(timeStatistics(xi, samples), lambda0).a1, (3 * 0.5 + 4 * 1.5) / 7, 0.01);
+}
+
 TEST(WakeMetrics, FiniteDepthShortensTheWave) {
     // lambda = lambda0 tanh(2 pi d / lambda): 0.4% shorter at d = lambda0/2, about 7% at lambda0/4
     // (VALIDATION.md section 3.1).
@@ -150,19 +173,30 @@ TEST(Transom, BodySurfaceHasNoHoles) {
     }
 }
 
-// --resolution paper gives about the paper's 480,000 particles and, since the dynamic boundary lets
-// fluid into the stem there (README), the combined boundary; --boundary still overrides it, and the
-// other resolutions keep the dynamic boundary.
-TEST(Transom, PaperResolutionUsesTheCombinedBoundary) {
+// The transom's walls hold suction (extrapolated pressure, no floor) with Monaghan's repulsion of
+// strength g T, at every resolution, the paper's (about its 480,000 particles) included; the options
+// override them.
+TEST(Transom, WallsHoldSuctionWithRepulsionAtEveryResolution) {
     TransomParams p;
     p.froude = 2.5;
+    p.draft = 2.0;
     RunOverrides paper;
     paper.paperResolution = true;
     const CaseSetup setup = makeTransomSetup(p, paper, "transom_fn2.5");
-    EXPECT_EQ(setup.settings.boundary, BoundaryModel::Combined);
     EXPECT_NEAR(setup.particles.size(), 480000, 0.05 * 480000);
-    paper.boundary = BoundaryModel::Dynamic;
-    EXPECT_EQ(makeTransomSetup(p, paper, "transom_fn2.5").settings.boundary, BoundaryModel::Dynamic);
     p.resolution = 2.0;
-    EXPECT_EQ(makeTransomSetup(p, RunOverrides{}, "transom_fn2.5").settings.boundary, BoundaryModel::Dynamic);
+    const CaseSetup coarse = makeTransomSetup(p, RunOverrides{}, "transom_fn2.5");
+    for (const CaseSetup* s : {&setup, &coarse}) {
+        EXPECT_EQ(s->settings.boundary, BoundaryModel::PressureExtrapolation);
+        EXPECT_FALSE(s->settings.boundaryDensityFloor);
+        EXPECT_DOUBLE_EQ(s->settings.wallRepulsion, 9.81 * 2.0); // g T, T = 2 m
+    }
+    RunOverrides dynamic;
+    dynamic.boundary = BoundaryModel::Dynamic;
+    dynamic.boundaryFloor = true;
+    dynamic.wallRepulsion = 0.0;
+    const CaseSetup chosen = makeTransomSetup(p, dynamic, "transom_fn2.5");
+    EXPECT_EQ(chosen.settings.boundary, BoundaryModel::Dynamic);
+    EXPECT_TRUE(chosen.settings.boundaryDensityFloor);
+    EXPECT_EQ(chosen.settings.wallRepulsion, 0.0);
 }

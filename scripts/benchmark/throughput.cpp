@@ -60,12 +60,9 @@ double peakResidentBytes() {
     return 1024.0 * static_cast<double>(usage.ru_maxrss); // ru_maxrss is in KiB on Linux
 }
 
-// The case at about `target` particles (with `boundary` if given): resolution scaled from a coarse
-// trial (count ~ resolution^2).
-cases::CaseSetup setupWithParticles(const cases::CaseInfo& info, double target,
-                                    std::optional<BoundaryModel> boundary) {
-    cases::RunOverrides o;
-    o.boundary = boundary;
+// The case at about `target` particles (with the wall options of `o`): resolution scaled from a
+// coarse trial (count ~ resolution^2).
+cases::CaseSetup setupWithParticles(const cases::CaseInfo& info, double target, cases::RunOverrides o) {
     double resolution = 2.0 * info.coarseResolution;
     for (int pass = 0; pass < 3; ++pass) {
         o.resolution = resolution;
@@ -116,18 +113,23 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 100));
     app.add_option("--csv", csv, "Append one row to this CSV file (header written if new)");
     const std::map<std::string, BoundaryModel> boundaryNames = boundaryModelsByName();
-    std::optional<BoundaryModel> boundary;
-    app.add_option("--boundary", boundary,
+    cases::RunOverrides walls;
+    app.add_option("--boundary", walls.boundary,
                    "Wall/body pressure model [default: the case's]; the CSV's case "
                    "becomes CASE/MODEL")
         ->transform(CLI::CheckedTransformer(boundaryNames, CLI::ignore_case));
+    const std::map<std::string, bool> onOff{{"on", true}, {"off", false}};
+    app.add_option("--boundary-floor", walls.boundaryFloor, "Wall density floor on/off [default: the case's]")
+        ->transform(CLI::CheckedTransformer(onOff, CLI::ignore_case));
+    app.add_option("--wall-repulsion", walls.wallRepulsion,
+                   "Wall repulsion strength D [m^2/s^2], 0 = off [default: the case's]");
     CLI11_PARSE(app, argc, argv);
 
     try {
         const double rssBefore = residentBytes();
         const cases::CaseInfo* info = cases::findCase(caseName);
-        cases::CaseSetup setup = setupWithParticles(*info, particles, boundary);
-        const std::string label = boundary ? caseName + "/" + toString(*boundary) : caseName;
+        cases::CaseSetup setup = setupWithParticles(*info, particles, walls);
+        const std::string label = walls.boundary ? caseName + "/" + toString(*walls.boundary) : caseName;
         const int threads = omp_get_max_threads();
         const int n = setup.particles.size();
         const std::vector<io::OutputField> fields = setup.outputFields;
