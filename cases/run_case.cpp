@@ -152,8 +152,10 @@ RunOutputs openOutputs(CaseSetup& setup, const std::filesystem::path& outputDir,
         io::prepareOutputFolder(outputDir);
         io::writeFileAtomically(outputDir / "config.toml", config);
         for (auto& probe : setup.probes) probe->open(outputDir);
-        return {io::FrameSeries(outputDir, setup.name, setup.outputFields, setup.extraFields),
-                io::CsvWriter(diagnosticsFile, diagnosticsColumns)};
+        RunOutputs out{io::FrameSeries(outputDir, setup.name, setup.outputFields, setup.extraFields),
+                       io::CsvWriter(diagnosticsFile, diagnosticsColumns)};
+        out.frames.clearEarlierRun();
+        return out;
     }
     io::CheckpointReader checkpoint(outputDir / "checkpoint.bin");
     resumed = readCheckpoint(checkpoint, config);

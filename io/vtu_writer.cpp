@@ -158,6 +158,20 @@ std::vector<double> FrameSeries::frameTimes() const {
     return times;
 }
 
+void FrameSeries::clearEarlierRun() const {
+    const auto startsWith = [](const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; };
+    std::vector<std::filesystem::path> stale;
+    for (const auto& e : std::filesystem::directory_iterator(dir_ / "frames")) {
+        const std::string name = e.path().filename().string();
+        if (startsWith(name, "frame_") && e.path().extension() == ".vtu") stale.push_back(e.path());
+    }
+    for (const auto& e : std::filesystem::directory_iterator(dir_)) {
+        const std::string name = e.path().filename().string();
+        if (startsWith(name, "failure_step") && e.path().extension() == ".vtu") stale.push_back(e.path());
+    }
+    for (const auto& p : stale) std::filesystem::remove(p);
+}
+
 void FrameSeries::resume(const std::vector<double>& times) {
     std::vector<PvdIndex::Entry> entries;
     for (size_t k = 0; k < times.size(); ++k) entries.push_back({times[k], frameFile(static_cast<int>(k))});

@@ -38,6 +38,9 @@ class FrameSeries {
     // resumed run rewrites the frames after them).
     std::vector<double> frameTimes() const;
     void resume(const std::vector<double>& times);
+    // Removes the frames (frames/frame_*.vtu) and failure states (failure_step*.vtu) that an earlier
+    // run left in the output folder, so that a fresh run's folder holds only its own; other files stay.
+    void clearEarlierRun() const;
 
   private:
     std::filesystem::path dir_;

@@ -15,10 +15,11 @@ sph_test(unit_tests unit OMP_WAIT_POLICY=PASSIVE
   test_integrator.cpp test_boundary_motion.cpp test_threads.cpp test_io.cpp
   test_wake_metrics.cpp test_wall_pressure.cpp test_health.cpp test_progress.cpp)
 sph_test(smoke_tests smoke OMP_WAIT_POLICY=PASSIVE test_smoke.cpp test_checkpoint.cpp)
-sph_test(validation_tests validation OMP_NUM_THREADS=1 test_validation.cpp)
+sph_test(validation_tests validation OMP_NUM_THREADS=1 test_validation.cpp test_transom_suite.cpp)
 sph_test(stability_tests stability OMP_NUM_THREADS=1 test_stability.cpp)
 
-# The transom validation runs Fn_T = 2 and 2.5 side by side for about 20 minutes on 2 cores: longer
+# The transom validation at the default T/dx = 3 runs Fn_T = 2 and 2.5 side by side for about 20
+# minutes on 2 cores (the suite's own runs them at T/dx = 2, test_transom_suite.cpp): longer
 # than the suite's budget, so it is built only on request (-DSPH_LONG_VALIDATION=ON) and labelled
 # validation_long; scripts/run_long_validation.sh builds and runs it.
 option(SPH_LONG_VALIDATION "Build the long transom validation test" OFF)

@@ -141,3 +141,18 @@ TEST(Output, CsvResumesWhereTheCheckpointLeftIt) {
     EXPECT_EQ(text, "t,x\n0,1\n1,3\n");
     EXPECT_THROW(io::CsvWriter(file, {"t", "x"}, 1000), std::runtime_error); // shorter than recorded
 }
+
+// A fresh run in a used folder removes the earlier run's frames and failure states, not other files.
+TEST(Output, FreshSeriesClearsTheEarlierRunsFramesOnly) {
+    const fs::path dir = fs::temp_directory_path() / "sph_clear_earlier_run";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "frames");
+    for (const char* name : {"frames/frame_00007.vtu", "failure_step3.vtu", "notes.txt", "frames/mine.vtu"})
+        std::ofstream(dir / name) << "x";
+    const sph::io::FrameSeries series(dir, "run", {sph::io::OutputField::Velocity});
+    series.clearEarlierRun();
+    EXPECT_FALSE(fs::exists(dir / "frames/frame_00007.vtu"));
+    EXPECT_FALSE(fs::exists(dir / "failure_step3.vtu"));
+    EXPECT_TRUE(fs::exists(dir / "notes.txt"));
+    EXPECT_TRUE(fs::exists(dir / "frames/mine.vtu"));
+}

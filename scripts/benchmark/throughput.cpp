@@ -61,13 +61,15 @@ double peakResidentBytes() {
 }
 
 // The case at about `target` particles (with the wall options of `o`): resolution scaled from a
-// coarse trial (count ~ resolution^2).
+// coarse trial (count ~ resolution^2), at least the coarsest --resolution takes (2: the transom at
+// 20,000 particles asks for 1.95 and gets 21,067).
 cases::CaseSetup setupWithParticles(const cases::CaseInfo& info, double target, cases::RunOverrides o) {
+    constexpr double kCoarsest = 2.0;
     double resolution = 2.0 * info.coarseResolution;
     for (int pass = 0; pass < 3; ++pass) {
         o.resolution = resolution;
         const double n = info.make(o).particles.size();
-        resolution *= std::sqrt(target / n);
+        resolution = std::max(kCoarsest, resolution * std::sqrt(target / n));
     }
     o.resolution = resolution;
     return info.make(o);

@@ -1,0 +1,15 @@
+// The transom stern against physical bounds (VALIDATION.md section 3) at the resolution the suite
+// affords, T/dx = 2, in the default layout (3 lambda0 of developed wake, the default windows): Fn_T = 2
+// and then 2.5 on one thread, about 7 minutes. The same checks at the default T/dx = 3 are the long
+// validation (tests/test_transom_validation.cpp).
+#include "transom_validation.hpp"
+
+// The bounds of tests/transom_validation.hpp at both Froude numbers, and the transom drier at
+// Fn_T = 2.5 than at 2 (Peltonen et al. 2021).
+TEST(Validation, TransomAtTwoParticlesPerDraft) {
+    const sph::test::TransomRun fn2 = sph::test::runTransom(2.0, 2.0);
+    const sph::test::TransomRun fn25 = sph::test::runTransom(2.5, 2.0);
+    sph::test::expectWithinPhysicalBounds(fn2);
+    sph::test::expectWithinPhysicalBounds(fn25);
+    EXPECT_GT(fn25.results.dryFraction, fn2.results.dryFraction);
+}

@@ -1,0 +1,110 @@
+// The transom validation's run and its checks against physical bounds (VALIDATION.md section 3),
+// shared by the suite's run at T/dx = 2 (label validation) and the long one at the default T/dx = 3
+// (label validation_long).
+#pragma once
+
+#include "cases/case.hpp"
+#include "cases/run_case.hpp"
+#include "cases/transom.hpp"
+#include "cases/transom_probe.hpp"
+#include "read_csv.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sph::test {
+
+struct TransomRun {
+    cases::TransomResults results;
+    double maxDensityDeviation = 0.0;    // the largest |rho/rho0 - 1| of any frame
+    double medianDensityDeviation = 0.0; // the median over the frames of their largest |rho/rho0 - 1|
+    double maxSpeedOverC0 = 0.0;         // the largest fluid speed of any frame / c0
+    std::string log;
+    std::string stopped; // the health monitor's message if it stopped the run, else empty
+};
+
+// Runs the transom case for p on `threads` threads into a temporary folder named `name`.
+inline TransomRun runTransom(const cases::TransomParams& p, const std::string& name, int threads) {
+    namespace fs = std::filesystem;
+    omp_set_num_threads(threads);
+    cases::CaseSetup setup = cases::makeTransomSetup(p, {}, name);
+    TransomRun run;
+    const fs::path dir = fs::temp_directory_path() / name;
+    fs::remove_all(dir);
+    std::ostringstream log;
+    try {
+        cases::runCase(setup, dir, log);
+    } catch (const std::runtime_error& e) {
+        run.stopped = e.what();
+    }
+    run.log = log.str();
+    run.results = dynamic_cast<cases::TransomProbe&>(*setup.probes.front()).results();
+    std::vector<double> deviations;
+    for (const std::vector<double>& row : readCsv(dir / "diagnostics.csv")) {
+        deviations.push_back(row[4]); // max_density_deviation
+        run.maxSpeedOverC0 = std::max(run.maxSpeedOverC0, row[5] / setup.settings.eos.c0); // max_speed_m_per_s
+    }
+    if (!deviations.empty()) {
+        run.maxDensityDeviation = *std::max_element(deviations.begin(), deviations.end());
+        std::nth_element(deviations.begin(), deviations.begin() + deviations.size() / 2, deviations.end());
+        run.medianDensityDeviation = deviations[deviations.size() / 2];
+    }
+    return run;
+}
+
+// The case's preset for Fn_T = froude at T/dx = resolution, one thread, in the default layout: 3 lambda0
+// of developed wake behind the transom when the window opens (VALIDATION.md section 3: at least 3
+// lambda0 of wake; a shorter one, 2 lambda0, measured the wavelength 5-7% long at both Froude numbers).
+inline TransomRun runTransom(double froude, double resolution) {
+    cases::TransomParams p;
+    p.froude = froude;
+    p.resolution = resolution;
+    std::ostringstream name;
+    name << "transom_validation_fn" << froude << "_res" << resolution;
+    return runTransom(p, name.str(), 1);
+}
+
+// Bounds and their sources (VALIDATION.md section 3):
+// - lambda / lambda0 in [0.75, 1.05]: linear theory lambda0 = 2 pi U^2 / g, shortened down to about
+//   0.84 lambda0 by nonlinearity and further by viscosity (proposed there);
+// - wave steepness (crest-to-trough height / length) at most 0.141, the limiting Stokes wave;
+// - a1 / T in [0.5, 2]: linear theory puts the first crest about T above the still level;
+// - no fluid particle inside the body, no wall or body particle lost;
+// - the density deviation of the bulk below 3%: the median over the frames of each frame's largest
+//   |rho/rho0 - 1| (section 4: 1-3% is the usual WCSPH range, larger means c0 is too low);
+// - the largest deviation of any frame below the water-hammer bound max|v| / c0 (Joukowsky: an
+//   impact at speed v compresses the water by v / c0). The largest deviation is a few particles where
+//   a crest or spray lands, and it scales like U / c0, not like the bulk's (U / c0)^2: at Fn_T = 2,
+//   T/dx = 3, going from c0 = 10 U to 14.5 U took it from 5.9% to 4.4% and the median from 2.3% to
+//   1.1% (README), so 3% on it would ask for c0 of about 20 U, not a compressibility fix.
+// The ventilation order (the transom drier at Fn_T = 2.5 than at 2; Peltonen et al. 2021: wet at 1.75,
+// critical at 2.66, dry at 3.17) compares two runs: the tests check it themselves.
+inline void expectWithinPhysicalBounds(const TransomRun& run) {
+    std::cout << run.log;
+    ASSERT_TRUE(run.stopped.empty()) << run.stopped;
+    const cases::TransomResults& r = run.results;
+    const cases::CrestMetrics& c = r.crests;
+    std::cout << "  |rho/rho0 - 1|: largest of a frame " << run.maxDensityDeviation << ", median of the frames' "
+              << run.medianDensityDeviation << ", water-hammer bound max|v|/c0 " << run.maxSpeedOverC0 << "\n";
+    ASSERT_TRUE(c.found) << run.log;
+    EXPECT_GT(r.windowSamples, 20);
+    EXPECT_EQ(r.maxFluidInBody, 0);
+    EXPECT_EQ(r.boundaryLost, 0);
+    EXPECT_LT(run.medianDensityDeviation, 0.03);
+    EXPECT_LT(run.maxDensityDeviation, run.maxSpeedOverC0);
+    EXPECT_GE(r.lambdaOverLambda0, 0.75);
+    EXPECT_LE(r.lambdaOverLambda0, 1.05);
+    EXPECT_LE(c.steepness, 0.141);
+    EXPECT_GE(c.a1, 0.5); // T = 1 m
+    EXPECT_LE(c.a1, 2.0);
+}
+
+} // namespace sph::test
