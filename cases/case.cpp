@@ -14,8 +14,8 @@ std::string shortNumber(double x) {
     return out.str();
 }
 
-double checkedOption(const std::optional<double>& v, const char* option, double lo, double hi, double fallback,
-                     const char* unit) {
+double checkedOption(const std::optional<double>& v, const char* option, double lo, double hi,
+                     double fallback, const char* unit) {
     if (!v) return fallback;
     if (!std::isfinite(*v) || *v < lo || *v > hi)
         throw std::invalid_argument(std::string(option) + " must be in [" + shortNumber(lo) + ", " +
@@ -29,7 +29,8 @@ void checkCaseOptions(const CaseInfo& info, const RunOverrides& o) {
         throw std::invalid_argument("--froude applies to the case 'transom', not to '" + info.name + "'");
     if (o.draft && !info.takesDraft) throw std::invalid_argument("case '" + info.name + "' takes no --draft");
     if (o.ramp && !info.takesRamp) throw std::invalid_argument("case '" + info.name + "' takes no --ramp");
-    if (o.window && !info.takesWindow) throw std::invalid_argument("case '" + info.name + "' takes no --window");
+    if (o.window && !info.takesWindow)
+        throw std::invalid_argument("case '" + info.name + "' takes no --window");
     if (o.paperResolution && !info.hasPaperResolution)
         throw std::invalid_argument("case '" + info.name + "' has no paper resolution");
 }
@@ -50,7 +51,8 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     s.cfl = checkedOption(o.cfl, "--cfl", 1e-4, 10.0, s.cfl);
     s.eps = checkedOption(o.eps, "--eps", 0.0, 1.0, s.eps);
     if (o.c0 && o.c0Factor) throw std::invalid_argument("--c0 and --c0-factor exclude each other");
-    if (o.c0Factor) s.eos.c0 = checkedOption(o.c0Factor, "--c0-factor", 0.1, 1000.0, 0.0) * setup.referenceSpeed;
+    if (o.c0Factor)
+        s.eos.c0 = checkedOption(o.c0Factor, "--c0-factor", 0.1, 1000.0, 0.0) * setup.referenceSpeed;
     s.eos.c0 = checkedOption(o.c0, "--c0", 1e-3, 1e6, s.eos.c0);
     if (o.viscosity) s.viscosity = *o.viscosity;
     if (o.boundary) s.boundary = *o.boundary;
@@ -62,7 +64,8 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
         s.filterInterval = *o.filterInterval;
     }
     setup.endTime = checkedOption(o.endTime, "--end-time", 0.0, 1e6, setup.endTime);
-    setup.outputInterval = checkedOption(o.outputInterval, "--output-interval", 1e-9, 1e6, setup.outputInterval);
+    setup.outputInterval =
+        checkedOption(o.outputInterval, "--output-interval", 1e-9, 1e6, setup.outputInterval);
 }
 
 } // namespace sph::cases

@@ -105,8 +105,8 @@ std::string shortNumber(double x);
 
 // The option's value if given, else `fallback`; throws naming the option (and the range's unit, if any)
 // unless it lies in [lo, hi].
-double checkedOption(const std::optional<double>& v, const char* option, double lo, double hi, double fallback,
-                     const char* unit = nullptr);
+double checkedOption(const std::optional<double>& v, const char* option, double lo, double hi,
+                     double fallback, const char* unit = nullptr);
 
 // Resolution to use: the override if given (checked positive), else the default.
 double resolvedResolution(const RunOverrides& o, double defaultResolution);

@@ -194,7 +194,8 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
          << " lambda0; body " << p.bodyLength << " T long (sloped bow " << p.bowLength << " T), freeboard "
          << p.freeboard << " T; tank " << L.tankLength / L.T << " T x depth " << L.depth / L.T << " T; ramp "
          << p.rampTime << " T/U; window " << L.windowStart << "-" << L.endTime
-         << " s; effective Reynolds number U T / nu = " << effectiveReynoldsNumber(L.U, L.T, s.h(), s.alpha, s.eos.c0);
+         << " s; effective Reynolds number U T / nu = "
+         << effectiveReynoldsNumber(L.U, L.T, s.h(), s.alpha, s.eos.c0);
     setup.notes.push_back(note.str());
     return setup;
 }
@@ -202,8 +203,7 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
 namespace {
 
 CaseInfo transomInfo(const std::string& name, const std::string& description, double froude) {
-    CaseInfo info{name, description,
-                  "particles across the draft T, or 'paper' (about 480,000 particles)",
+    CaseInfo info{name, description, "particles across the draft T, or 'paper' (about 480,000 particles)",
                   [name, froude](const RunOverrides& o) {
                       TransomParams p;
                       p.froude = froude;

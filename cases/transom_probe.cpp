@@ -181,10 +181,10 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
             << r.halves.second.a1 / T << ") at xi = " << c.xi1 / layout_.lambda0
             << " lambda0, second a2/T = " << c.a2 / T << " at " << c.xi2 / layout_.lambda0
             << " lambda0, trough " << c.trough / T << " T, slopes " << c.slope1 << ", " << c.slope2 << "\n"
-            << "  lambda/lambda0 = " << r.lambdaOverLambda0 << " (halves " << r.halves.first.lambda / layout_.lambda0
-            << ", " << r.halves.second.lambda / layout_.lambda0 << "; linear finite-depth "
-            << layout_.lambdaDepth / layout_.lambda0 << "), steepness " << c.steepness
-            << ", max RMS(eta)/T = " << c.maxRms / T << " at xi = " << c.xiMaxRms / T << " T\n"
+            << "  lambda/lambda0 = " << r.lambdaOverLambda0 << " (halves "
+            << r.halves.first.lambda / layout_.lambda0 << ", " << r.halves.second.lambda / layout_.lambda0
+            << "; linear finite-depth " << layout_.lambdaDepth / layout_.lambda0 << "), steepness "
+            << c.steepness << ", max RMS(eta)/T = " << c.maxRms / T << " at xi = " << c.xiMaxRms / T << " T\n"
             << "  transom dry " << 100.0 * r.dryFraction << "% of the window, mean wetted height "
             << r.meanWettedHeight / T
             << " T; most fluid particles inside the body at a sample: " << r.maxFluidInBody

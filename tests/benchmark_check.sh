@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The benchmark's quick mode runs and writes one CSV row per configuration (dam break, transom, transom
 # with the dynamic boundary) and thread count, every figure a finite positive number (the shares may
-# be 0, but the transom's own walls, extrapolated from the fluid, spend time in their wall pass). Not a timing test: no figure is
-# compared to a target.
+# be 0, but the transom's own walls, extrapolated from the fluid, spend time in their wall pass). Not
+# a timing test: no figure is compared to a target.
 set -euo pipefail
 exe="$1"
 out="$2"

@@ -45,16 +45,24 @@ else
 fi
 # The transom's own options are part of its config.toml too.
 if (cd "$tmp" && "$exe" --case transom --froude 3 --draft 0.5 --resolution 2 --end-time 0.001 \
-        --boundary extrapolated --boundary-viscosity 0.5 --boundary-floor off --ramp 7.5 --window 1.5 --output tr1 >/dev/null &&
+        --boundary dynamic --boundary-viscosity 0.5 --boundary-floor on --wall-repulsion 2 --ramp 7.5 --window 1.5 \
+        --output tr1 >/dev/null &&
     "$exe" --config tr1/config.toml --output tr2 >/dev/null) &&
     grep -q "^froude = 3$" "$tmp/tr2/config.toml" && grep -q "^draft = 0.5$" "$tmp/tr2/config.toml" &&
-    grep -q '^boundary = "extrapolated"$' "$tmp/tr2/config.toml" &&
+    grep -q '^boundary = "dynamic"$' "$tmp/tr2/config.toml" && grep -q "^wall-repulsion = 2$" "$tmp/tr2/config.toml" &&
     grep -q "^boundary-viscosity = 0.5$" "$tmp/tr2/config.toml" &&
-    grep -q '^boundary-floor = "off"$' "$tmp/tr2/config.toml" && grep -q "^ramp = 7.5$" "$tmp/tr2/config.toml" &&
+    grep -q '^boundary-floor = "on"$' "$tmp/tr2/config.toml" && grep -q "^ramp = 7.5$" "$tmp/tr2/config.toml" &&
     grep -q "^window = 1.5$" "$tmp/tr2/config.toml"; then
-    echo "ok: transom --froude/--draft/--boundary/--boundary-viscosity/--boundary-floor/--ramp/--window rerun from config.toml"
+    echo "ok: transom --froude/--draft/--boundary/--boundary-viscosity/--boundary-floor/--wall-repulsion/--ramp/--window rerun from config.toml"
 else
-    echo "FAIL: transom config.toml lost --froude, --draft, --boundary, --boundary-viscosity, --boundary-floor, --ramp or --window"; fail=1
+    echo "FAIL: transom config.toml lost --froude, --draft, --boundary, --boundary-viscosity, --boundary-floor, --wall-repulsion, --ramp or --window"; fail=1
+fi
+# The transom's wall repulsion switched off (its default is g T) stays off when rerun from config.toml.
+if (cd "$tmp" && "$exe" --case transom_fn2 --resolution 2 --end-time 0.001 --wall-repulsion 0 --output tr3 >/dev/null &&
+    "$exe" --config tr3/config.toml --output tr4 >/dev/null) && grep -q "^wall-repulsion = 0$" "$tmp/tr4/config.toml"; then
+    echo "ok: transom --wall-repulsion 0 rerun from config.toml"
+else
+    echo "FAIL: transom --wall-repulsion 0 lost in config.toml"; fail=1
 fi
 expect_error "froude" --case transom_fn2 --froude 3
 expect_error "ramp" --case dam_break --ramp 5

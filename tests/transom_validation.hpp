@@ -50,7 +50,8 @@ inline TransomRun runTransom(const cases::TransomParams& p, const std::string& n
     std::vector<double> deviations;
     for (const std::vector<double>& row : readCsv(dir / "diagnostics.csv")) {
         deviations.push_back(row[4]); // max_density_deviation
-        run.maxSpeedOverC0 = std::max(run.maxSpeedOverC0, row[5] / setup.settings.eos.c0); // max_speed_m_per_s
+        run.maxSpeedOverC0 =
+            std::max(run.maxSpeedOverC0, row[5] / setup.settings.eos.c0); // max_speed_m_per_s
     }
     if (!deviations.empty()) {
         run.maxDensityDeviation = *std::max_element(deviations.begin(), deviations.end());
@@ -92,8 +93,9 @@ inline void expectWithinPhysicalBounds(const TransomRun& run) {
     ASSERT_TRUE(run.stopped.empty()) << run.stopped;
     const cases::TransomResults& r = run.results;
     const cases::CrestMetrics& c = r.crests;
-    std::cout << "  |rho/rho0 - 1|: largest of a frame " << run.maxDensityDeviation << ", median of the frames' "
-              << run.medianDensityDeviation << ", water-hammer bound max|v|/c0 " << run.maxSpeedOverC0 << "\n";
+    std::cout << "  |rho/rho0 - 1|: largest of a frame " << run.maxDensityDeviation
+              << ", median of the frames' " << run.medianDensityDeviation << ", water-hammer bound max|v|/c0 "
+              << run.maxSpeedOverC0 << "\n";
     ASSERT_TRUE(c.found) << run.log;
     EXPECT_GT(r.windowSamples, 20);
     EXPECT_EQ(r.maxFluidInBody, 0);
