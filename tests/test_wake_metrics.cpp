@@ -200,3 +200,26 @@ TEST(Transom, WallsHoldSuctionWithRepulsionAtEveryResolution) {
     EXPECT_TRUE(chosen.settings.boundaryDensityFloor);
     EXPECT_EQ(chosen.settings.wallRepulsion, 0.0);
 }
+
+// The averaging window: 3 lambda0 of travel below Fn_T = 2.25 (an intermittently wet transom), 2 above,
+// unless set; the layout's window lasts that travel at U, and --window overrides it.
+TEST(Transom, WindowIsLongerBelowFroude225) {
+    TransomParams p;
+    for (const auto& [froude, window] : {std::pair{2.0, 3.0}, std::pair{2.5, 2.0}, std::pair{3.0, 2.0}}) {
+        p.froude = froude;
+        EXPECT_DOUBLE_EQ(windowLengthsOf(p), window) << "Fn_T " << froude;
+        const TransomLayout L = transomLayout(p);
+        EXPECT_NEAR((L.endTime - L.windowStart) * L.U / L.lambda0, window, 1e-12);
+    }
+    p.windowLengths = 1.5;
+    EXPECT_DOUBLE_EQ(windowLengthsOf(p), 1.5);
+    RunOverrides o;
+    o.window = 0.5;
+    const CaseSetup setup = makeTransomSetup(TransomParams{}, o, "transom_fn2.5");
+    const TransomLayout L = transomLayout([] {
+        TransomParams q;
+        q.windowLengths = 0.5;
+        return q;
+    }());
+    EXPECT_NEAR(setup.endTime, L.endTime, 1e-9);
+}
