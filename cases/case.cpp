@@ -36,11 +36,8 @@ void checkCaseOptions(const CaseInfo& info, const RunOverrides& o) {
 }
 
 double resolvedResolution(const RunOverrides& o, double defaultResolution) {
-    if (!o.resolution) return defaultResolution;
-    if (!std::isfinite(*o.resolution) || *o.resolution < 2.0 || *o.resolution > 5000.0)
-        throw std::invalid_argument("--resolution must be in [2, 5000] particles, got " +
-                                    shortNumber(*o.resolution));
-    return *o.resolution;
+    return checkedOption(o.resolution, "--resolution", kCoarsestResolution, kFinestResolution,
+                         defaultResolution, "particles");
 }
 
 void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {

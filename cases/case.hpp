@@ -108,7 +108,12 @@ std::string shortNumber(double x);
 double checkedOption(const std::optional<double>& v, const char* option, double lo, double hi,
                      double fallback, const char* unit = nullptr);
 
-// Resolution to use: the override if given (checked positive), else the default.
+// The coarsest and finest --resolution any case takes [particles per length scale].
+inline constexpr double kCoarsestResolution = 2.0;
+inline constexpr double kFinestResolution = 5000.0;
+
+// Resolution to use: the override if given (checked in [kCoarsestResolution, kFinestResolution]),
+// else the default.
 double resolvedResolution(const RunOverrides& o, double defaultResolution);
 
 } // namespace sph::cases

@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
            "continuity), extrapolated (from the fluid, Adami et al. 2012) or combined (dynamic, raised "
            "to the extrapolated pressure where that is higher); default: the case's")
         ->transform(CLI::CheckedTransformer(boundaryNames, CLI::ignore_case));
-    const std::map<std::string, bool> onOff{{"on", true}, {"off", false}};
+    const std::map<std::string, bool> onOff = sph::onOffByName();
     app.add_option(
            "--boundary-floor", o.boundaryFloor,
            "on: a wall never pulls: a wall/body particle's pressure >= 0 (its density >= rho0) and the "

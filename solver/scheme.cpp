@@ -110,4 +110,6 @@ std::map<std::string, BoundaryModel> boundaryModelsByName() {
     return names;
 }
 
+std::map<std::string, bool> onOffByName() { return {{"on", true}, {"off", false}}; }
+
 } // namespace sph

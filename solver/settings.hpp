@@ -57,5 +57,7 @@ std::string toString(ViscosityModel v);
 std::string toString(BoundaryModel b);
 // Every boundary model by its toString name, for the command lines.
 std::map<std::string, BoundaryModel> boundaryModelsByName();
+// The switches' names on the command lines: on, off.
+std::map<std::string, bool> onOffByName();
 
 } // namespace sph

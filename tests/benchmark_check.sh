@@ -25,7 +25,7 @@ NR == 1 { cols = NF; for (i = 1; i <= NF; ++i) { name[i] = $i; if ($i == "wall_p
 }
 END {
     if (rows != 6) { print rows " rows, expected 6 (3 configurations x 2 thread counts)"; bad = 1 }
-    split("dam_break transom_fn2.5 transom_fn2.5/dynamic", configs, " ")
+    split("dam_break transom_fn2.5 transom_fn2.5/dynamic/floor-on/D=0", configs, " ")
     for (c in configs) for (t = 1; t <= 2; ++t)
         if (!((configs[c] " " t) in seen)) { print "missing " configs[c] " at " t " thread(s)"; bad = 1 }
     exit bad

@@ -61,18 +61,26 @@ double peakResidentBytes() {
 }
 
 // The case at about `target` particles (with the wall options of `o`): resolution scaled from a
-// coarse trial (count ~ resolution^2), at least the coarsest --resolution takes (2: the transom at
-// 20,000 particles asks for 1.95 and gets 21,067).
+// coarse trial (count ~ resolution^2), at least the coarsest --resolution takes (the transom at
+// 20,000 particles asks for 1.95 and gets 2, 21,067 particles).
 cases::CaseSetup setupWithParticles(const cases::CaseInfo& info, double target, cases::RunOverrides o) {
-    constexpr double kCoarsest = 2.0;
     double resolution = 2.0 * info.coarseResolution;
     for (int pass = 0; pass < 3; ++pass) {
         o.resolution = resolution;
         const double n = info.make(o).particles.size();
-        resolution = std::max(kCoarsest, resolution * std::sqrt(target / n));
+        resolution = std::max(cases::kCoarsestResolution, resolution * std::sqrt(target / n));
     }
     o.resolution = resolution;
     return info.make(o);
+}
+
+// The CSV's case: the case's name, then each wall option given (transom_fn2.5/dynamic/floor-on/D=0).
+std::string rowLabel(const std::string& caseName, const cases::RunOverrides& walls) {
+    std::string label = caseName;
+    if (walls.boundary) label += "/" + toString(*walls.boundary);
+    if (walls.boundaryFloor) label += *walls.boundaryFloor ? "/floor-on" : "/floor-off";
+    if (walls.wallRepulsion) label += "/D=" + cases::shortNumber(*walls.wallRepulsion);
+    return label;
 }
 
 // Median seconds of `repeats` calls of f.
@@ -118,9 +126,9 @@ int main(int argc, char** argv) {
     cases::RunOverrides walls;
     app.add_option("--boundary", walls.boundary,
                    "Wall/body pressure model [default: the case's]; the CSV's case "
-                   "becomes CASE/MODEL")
+                   "becomes CASE/MODEL (and /floor-on|off, /D=VALUE for the two options below)")
         ->transform(CLI::CheckedTransformer(boundaryNames, CLI::ignore_case));
-    const std::map<std::string, bool> onOff{{"on", true}, {"off", false}};
+    const std::map<std::string, bool> onOff = onOffByName();
     app.add_option("--boundary-floor", walls.boundaryFloor, "Wall density floor on/off [default: the case's]")
         ->transform(CLI::CheckedTransformer(onOff, CLI::ignore_case));
     app.add_option("--wall-repulsion", walls.wallRepulsion,
@@ -131,7 +139,7 @@ int main(int argc, char** argv) {
         const double rssBefore = residentBytes();
         const cases::CaseInfo* info = cases::findCase(caseName);
         cases::CaseSetup setup = setupWithParticles(*info, particles, walls);
-        const std::string label = walls.boundary ? caseName + "/" + toString(*walls.boundary) : caseName;
+        const std::string label = rowLabel(caseName, walls);
         const int threads = omp_get_max_threads();
         const int n = setup.particles.size();
         const std::vector<io::OutputField> fields = setup.outputFields;
