@@ -22,10 +22,13 @@ TransomProbe::TransomProbe(const TransomParams& p, const TransomLayout& layout, 
     const double spacing = p.stationSpacing * layout.T;
     const int n = static_cast<int>(std::floor(p.wakeLengths * layout.lambda0 / spacing + 1e-9)) + 1;
     for (int k = 0; k < n; ++k) xi_.push_back(k * spacing);
+    const int nBottom = static_cast<int>(std::floor((p.bodyLength - p.bowLength) / p.stationSpacing + 1e-9));
+    for (int k = 0; k < nBottom; ++k) bottomAhead_.push_back((k + 0.5) * spacing);
 }
 
 std::vector<std::string> TransomProbe::csvColumns() const {
-    std::vector<std::string> columns{"t_s", "transom_x_m", "wetted_height_m", "fluid_in_body"};
+    std::vector<std::string> columns{"t_s", "transom_x_m", "wetted_height_m", "fluid_in_body",
+                                     "bottom_gap_m"};
     for (double xi : xi_) {
         std::ostringstream name;
         name << "eta_xi" << xi / layout_.T << "T";
@@ -44,12 +47,14 @@ void TransomProbe::open(const std::filesystem::path& dir) {
 }
 
 void TransomProbe::save(io::CheckpointWriter& out) {
-    out.put(std::string("transom probe"));
+    out.put(std::string("transom probe 2")); // 2: with the bottom's contact
     out.put(nextSample_);
     out.put(results_.maxFluidInBody);
     out.put<std::uint64_t>(window_.size());
     for (const std::vector<double>& eta : window_) out.put(eta);
     out.put(windowWetted_);
+    out.put(windowBottomGap_);
+    out.put(windowBottomWetted_);
     out.put(csv_->bytes());
     matrix_.flush();
     out.put(static_cast<std::uintmax_t>(matrix_.tellp()));
@@ -57,12 +62,14 @@ void TransomProbe::save(io::CheckpointWriter& out) {
 
 void TransomProbe::resume(const std::filesystem::path& dir, io::CheckpointReader& in) {
     dir_ = dir;
-    in.expect("transom probe");
+    in.expect("transom probe 2");
     nextSample_ = in.get<double>();
     results_.maxFluidInBody = in.get<int>();
     window_.resize(in.getCount(sizeof(std::uint64_t)));
     for (std::vector<double>& eta : window_) in.get(eta);
     in.get(windowWetted_);
+    in.get(windowBottomGap_);
+    in.get(windowBottomWetted_);
     csv_ = std::make_unique<io::CsvWriter>(dir / "eta.csv", csvColumns(), in.get<std::uintmax_t>());
     io::truncateForResume(dir / "eta_xt.dat", in.get<std::uintmax_t>());
     matrix_.open(dir / "eta_xt.dat", std::ios::in | std::ios::out); // tellp is the size, as in CsvWriter
@@ -94,8 +101,12 @@ void TransomProbe::sample(const Simulation& sim) {
     for (size_t k = 0; k < xi_.size(); ++k) xs[k] = xt - xi_[k];
     const std::vector<double> eta = surfaceElevation(fluid, xs, stationRule_);
     const double wetted = wettedHeight(fluid, xt);
+    std::vector<double> bottomXs;
+    for (double ahead : bottomAhead_) bottomXs.push_back(xt + ahead);
+    const BottomContact bottom =
+        bottomContact(fluid, bottomXs, -layout_.T, kDryHeight * layout_.T, stationRule_);
 
-    std::vector<double> row{t, xt, wetted, static_cast<double>(inBody)};
+    std::vector<double> row{t, xt, wetted, static_cast<double>(inBody), bottom.meanGap};
     row.insert(row.end(), eta.begin(), eta.end());
     csv_->writeRow(row);
     matrix_ << t * layout_.U / layout_.T;
@@ -105,6 +116,8 @@ void TransomProbe::sample(const Simulation& sim) {
     if (t >= layout_.windowStart) {
         window_.push_back(eta);
         windowWetted_.push_back(wetted);
+        windowBottomGap_.push_back(bottom.meanGap);
+        windowBottomWetted_.push_back(bottom.wettedFraction);
     }
 }
 
@@ -135,6 +148,13 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
     r.dryFraction = window_.empty() ? 0.0 : static_cast<double>(dry) / window_.size();
     r.meanWettedHeight = window_.empty() ? 0.0 : wettedSum / window_.size();
     r.lambdaOverLambda0 = r.crests.lambda / layout_.lambda0;
+    const auto mean = [](const std::vector<double>& v) {
+        double sum = 0.0;
+        for (double x : v) sum += x;
+        return v.empty() ? 0.0 : sum / v.size();
+    };
+    r.bottomMeanGap = mean(windowBottomGap_);
+    r.bottomWettedFraction = mean(windowBottomWetted_);
 
     io::CsvWriter profile(dir_ / "profile.csv",
                           {"xi_m", "xi_over_T", "xi_over_lambda0", "mean_eta_over_T", "rms_eta_over_T"});
@@ -165,6 +185,8 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
         {"xi_max_rms_over_T", c.xiMaxRms / T},
         {"dry_fraction", r.dryFraction},
         {"mean_wetted_height_over_T", r.meanWettedHeight / T},
+        {"bottom_wetted_fraction", r.bottomWettedFraction},
+        {"bottom_mean_gap_over_T", r.bottomMeanGap / T},
         {"max_fluid_in_body", r.maxFluidInBody},
         {"boundary_particles_lost", r.boundaryLost}};
     std::ostringstream csv;
@@ -186,8 +208,10 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
             << "; linear finite-depth " << layout_.lambdaDepth / layout_.lambda0 << "), steepness "
             << c.steepness << ", max RMS(eta)/T = " << c.maxRms / T << " at xi = " << c.xiMaxRms / T << " T\n"
             << "  transom dry " << 100.0 * r.dryFraction << "% of the window, mean wetted height "
-            << r.meanWettedHeight / T
-            << " T; most fluid particles inside the body at a sample: " << r.maxFluidInBody
+            << r.meanWettedHeight / T << " T; flat bottom wetted " << 100.0 * r.bottomWettedFraction
+            << "% (water within " << kDryHeight << " T of it), mean gap under it " << r.bottomMeanGap / T
+            << " T\n"
+            << "  most fluid particles inside the body at a sample: " << r.maxFluidInBody
             << ", boundary particles lost: " << r.boundaryLost << "\n";
     if (!c.found)
         summary << "  WARNING: crests not found in the mean profile (window too short or wake undeveloped)\n";

@@ -1,6 +1,7 @@
 // The transom probe: eta(xi, t) in the body frame, transom wetting, and the wake statistics.
 #pragma once
 
+#include "cases/bottom_contact.hpp"
 #include "cases/case.hpp"
 #include "cases/free_surface.hpp"
 #include "cases/transom.hpp"
@@ -20,6 +21,10 @@ struct TransomResults {
     WakeProfile profile;
     double dryFraction = 0.0;      // fraction of window samples with a dry transom face [-]
     double meanWettedHeight = 0.0; // time mean over the window of the wetted face height [m]
+    // The water under the flat bottom (knuckle to transom) over the window: the mean gap between the
+    // bottom and the water's top below it, and the share of (station, sample) pairs wetted.
+    double bottomMeanGap = 0.0;        // [m]
+    double bottomWettedFraction = 0.0; // [-]
     int windowSamples = 0;
     int maxFluidInBody = 0; // most fluid particles found inside the body at one sample
     int boundaryLost = 0;   // at the end: body particles off the body outline, walls off the domain
@@ -30,8 +35,10 @@ struct TransomResults {
 // free_surface.hpp, bins one station wide, at least 4 fluid neighbours below within 2h), and the wetted
 // height of the transom face: the top of the highest such particle above the transom's bottom edge in
 // a strip 3 dx wide behind the face, minus that edge (-T); the face counts as dry when it is below
-// kDryHeight T. Writes eta.csv, eta_xt.dat (gnuplot nonuniform matrix), and at the end profile.csv
-// and metrics.csv.
+// kDryHeight T. Under the flat bottom, at stations one station spacing apart from the transom to the
+// bow's knuckle, the gap between the bottom and the top of the water below it by the same rule
+// (bottom_contact.hpp); a station is wetted when the gap is below kDryHeight T. Writes eta.csv,
+// eta_xt.dat (gnuplot nonuniform matrix), and at the end profile.csv and metrics.csv.
 class TransomProbe : public Probe {
   public:
     static constexpr double kDryHeight = 0.25; // dry transom: wetted height below this / T
@@ -52,14 +59,17 @@ class TransomProbe : public Probe {
     TransomLayout layout_;
     double h_;
     std::vector<double> xi_;
-    SurfaceRule stationRule_; // column bins one station wide, from 3 T below still water
-    SurfaceRule faceRule_;    // the strip behind the transom face
+    std::vector<double> bottomAhead_; // stations under the flat bottom, distance ahead of the transom [m]
+    SurfaceRule stationRule_;         // column bins one station wide, from 3 T below still water
+    SurfaceRule faceRule_;            // the strip behind the transom face
     std::filesystem::path dir_;
     std::unique_ptr<io::CsvWriter> csv_;
     std::ofstream matrix_;
     double nextSample_ = 0.0;
     std::vector<std::vector<double>> window_;
     std::vector<double> windowWetted_;
+    std::vector<double> windowBottomGap_;    // per window sample: mean gap under the bottom [m]
+    std::vector<double> windowBottomWetted_; // per window sample: share of the bottom wetted [-]
     TransomResults results_;
 };
 

@@ -1,4 +1,5 @@
-// Unit tests of the transom measurements: the free-surface rule and the crest analysis.
+// Unit tests of the transom measurements: free surface, water under the bottom, crests.
+#include "cases/bottom_contact.hpp"
 #include "cases/case.hpp"
 #include "cases/free_surface.hpp"
 #include "cases/transom.hpp"
@@ -37,6 +38,29 @@ TEST(FreeSurface, FindsTheTopOfAColumnAndSkipsSpray) {
         EXPECT_NEAR(eta[k], top + 0.5 * dx, 1e-9) << "x = " << xs[k]; // not the droplet at y = 2
     }
     EXPECT_TRUE(std::isnan(eta[3])); // no water there
+}
+
+TEST(BottomContact, GapsUnderAFlatBottom) {
+    const double dx = 0.1, bottom = 0.0;
+    std::vector<Vec> fluid;
+    // Under a bottom at y = 0: water touching it for x in [0, 1), its top 0.6 below it for x in [1, 2),
+    // none for x in [2, 3) but a droplet; and water above the bottom's level (not under it) at x in [1, 2).
+    for (int i = 0; i < 30; ++i)
+        for (int j = 0; j < 20; ++j) {
+            const Vec p((i + 0.5) * dx, -2.0 + (j + 0.5) * dx);
+            if (p.x() < 1.0 || (p.x() < 2.0 && p.y() < -0.6)) fluid.push_back(p);
+            if (p.x() >= 1.0 && p.x() < 2.0 && j < 5) fluid.emplace_back(p.x(), 0.05 + j * dx);
+        }
+    fluid.emplace_back(2.55, -0.1); // a droplet under the bottom: skipped by the rule
+    SurfaceRule rule;
+    rule.halfWidth = 0.25;
+    rule.radius = 0.26;
+    rule.dx = dx;
+    rule.yMin = -3.0;
+    const BottomContact c = bottomContact(fluid, {0.5, 1.5, 2.5}, bottom, 0.25, rule);
+    // Gaps 0, 0.6 and, with no water above yMin, bottom - yMin = 3: mean 1.2; one station of three wet.
+    EXPECT_NEAR(c.meanGap, (0.0 + 0.6 + 3.0) / 3.0, 1e-9);
+    EXPECT_NEAR(c.wettedFraction, 1.0 / 3.0, 1e-12);
 }
 
 TEST(WakeMetrics, TimeStatisticsSkipMissingSamples) {
