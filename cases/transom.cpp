@@ -28,7 +28,7 @@ double rampDistance(double U, double tRamp, double t) {
 // outer column (x = bow - dx/2) at a spacing of about dx, so that the bow's surface, the knuckle where
 // it meets the bottom and the stem where it meets the vertical face are as solid as a flat wall; the
 // rest of the outline filled on the dx lattice, except the lattice points closer than 3/4 dx to a
-// layer particle.
+// layer particle (and a hole that this leaves on the vertical face at some resolutions filled).
 void addTransomBody(ParticleSet& out, const TransomParams& p, const TransomLayout& L,
                     const std::function<Real(Real)>& rhoAt) {
     const double T = L.T;
@@ -66,6 +66,19 @@ void addTransomBody(ParticleSet& out, const TransomParams& p, const TransomLayou
         for (const Vec& q : layers) clear = clear && (r - q).squaredNorm() >= 0.5625 * dx * dx;
         if (clear) body.push_back(r);
     }
+    // The layers end on the vertical face's outer column below a lattice row that they cleared (or
+    // beside the lattice's last column, dx/2 or less from the face, where the body is not a whole
+    // number of dx long): where that leaves more than 1.2 dx up to the next particle within dx/2 of
+    // the column (1.53 dx at T/dx = 2.5, 1.26 dx at the paper's 10.77), one particle on the column
+    // halfway closes the hole.
+    double layersTop = -1e300;
+    for (const Vec& q : layers)
+        if (std::abs(q.x() - faceX) < 1e-9 * dx) layersTop = std::max(layersTop, q.y());
+    double nextAbove = 1e300;
+    for (const Vec& r : body)
+        if (std::abs(r.x() - faceX) <= 0.5 * dx && r.y() > layersTop) nextAbove = std::min(nextAbove, r.y());
+    if (nextAbove < 1e300 && nextAbove - layersTop > 1.2 * dx)
+        body.emplace_back(faceX, 0.5 * (layersTop + nextAbove));
     for (const Vec& r : body)
         out.add(r, Vec::Zero(), rhoAt(r.y()), rhoAt(r.y()) * dx * dx, ParticleType::Body);
 }

@@ -148,12 +148,12 @@ TEST(Transom, LayoutLeavesRoomForTheWakeAndTheBody) {
 // The body's surface has no hole a fluid particle fits into: walking the outline dx/2 inside it (the
 // transom face, the bottom, the knuckle, the sloped bow, the stem, the vertical bow face) in steps of
 // dx/20, the nearest body particle is never farther than 0.6 dx (0.5 dx on a lattice row; the hole
-// the slope layers used to leave at the knuckle gave 0.63-0.84 dx). Below y = T/2 (the wetted body,
-// the stem and the bow wave's foot) at every resolution; on the whole outline at integer T/dx. At
-// half-integer T/dx the layers' tops and the face's lattice column interleave and leave a spot
-// 0.74 dx from the nearest particle on the vertical face above y = T/2 (README, known).
+// the slope layers used to leave at the knuckle gave 0.63-0.84 dx), on the whole outline at every
+// resolution. Where the layers' tops and the face's lattice column interleave (half-integer T/dx, the
+// paper's 10.77) a spot 0.74 (0.65) dx from the nearest particle was left on the vertical face
+// until one particle closed it; the T/dx = 2.5 transom let a fluid particle in there.
 TEST(Transom, BodySurfaceHasNoHoles) {
-    for (double resolution : {2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0}) {
+    for (double resolution : {2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 10.77}) { // 10.77: ~the paper's
         TransomParams p;
         p.froude = 2.0;
         p.resolution = resolution;
@@ -172,7 +172,6 @@ TEST(Transom, BodySurfaceHasNoHoles) {
         const std::vector<Vec> outline{
             Vec(in, p.freeboard * T - in), Vec(in, -T + in), Vec(knuckleX - (rise - in) / slope, -T + in),
             Vec(p.bodyLength * T - in, rise - slope * in), Vec(p.bodyLength * T - in, p.freeboard * T - in)};
-        const bool wholeOutline = resolution == std::floor(resolution);
         double worst = 0.0;
         Vec worstAt = Vec::Zero();
         for (std::size_t k = 0; k + 1 < outline.size(); ++k) {
@@ -181,7 +180,6 @@ TEST(Transom, BodySurfaceHasNoHoles) {
             const int steps = static_cast<int>(std::ceil((b - a).norm() / (0.05 * dx)));
             for (int s = 0; s <= steps; ++s) {
                 const Vec q = a + (b - a) * (static_cast<double>(s) / steps);
-                if (!wholeOutline && q.y() > 0.5 * T) continue;
                 const Vec at = q + Vec(L.transomStart, 0.0);
                 double nearest = 1e30;
                 for (const Vec& r : body) nearest = std::min(nearest, (r - at).norm());
