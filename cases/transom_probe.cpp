@@ -3,8 +3,10 @@
 
 #include "solver/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -139,20 +141,14 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
     r.profile = timeStatistics(xi_, window_);
     r.crests = analyseCrests(r.profile, layout_.lambda0);
     r.halves = crestsOfHalves(xi_, window_, layout_.lambda0);
-    int dry = 0;
-    double wettedSum = 0.0;
-    for (double w : windowWetted_) {
-        dry += w < kDryHeight * T;
-        wettedSum += w;
-    }
-    r.dryFraction = window_.empty() ? 0.0 : static_cast<double>(dry) / window_.size();
-    r.meanWettedHeight = window_.empty() ? 0.0 : wettedSum / window_.size();
-    r.lambdaOverLambda0 = r.crests.lambda / layout_.lambda0;
     const auto mean = [](const std::vector<double>& v) {
-        double sum = 0.0;
-        for (double x : v) sum += x;
-        return v.empty() ? 0.0 : sum / v.size();
+        return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / v.size();
     };
+    const auto dry = std::count_if(windowWetted_.begin(), windowWetted_.end(),
+                                   [&](double w) { return w < kDryHeight * T; });
+    r.dryFraction = windowWetted_.empty() ? 0.0 : static_cast<double>(dry) / windowWetted_.size();
+    r.meanWettedHeight = mean(windowWetted_);
+    r.lambdaOverLambda0 = r.crests.lambda / layout_.lambda0;
     r.bottomMeanGap = mean(windowBottomGap_);
     r.bottomWettedFraction = mean(windowBottomWetted_);
 
