@@ -39,6 +39,7 @@ struct RunOverrides {
     std::optional<bool> boundaryFloor;   // dynamic boundary: keep wall/body density >= rho0
     std::optional<double> densityBand;   // health monitor: allowed |rho/rho0 - 1| [-]
     std::optional<double> wallRepulsion; // Monaghan's wall repulsion strength D [m^2/s^2], 0 = off
+    std::optional<double> shifting;      // particle shifting coefficient A [-], 0 = off
     bool paperResolution = false;        // --resolution paper (cases that have one)
     std::optional<double> froude;        // transom: Fn_T [-]
     std::optional<double> draft;         // transom: T [m]

@@ -109,6 +109,7 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "boundary-floor = \"" << (s.boundaryDensityFloor ? "on" : "off") << "\"\n";
     out << "density-band = " << s.densityBand << "\n";
     out << "wall-repulsion = " << s.wallRepulsion << "\n";
+    out << "shifting = " << s.shifting << "\n";
     for (const auto& [key, value] : setup.configKeys) out << key << " = " << value << "\n";
     out << std::setprecision(6) << "# derived: dx = " << s.dx << " m, h = " << s.h()
         << " m (h/dx = " << s.hOverDx << "), rho0 = " << s.eos.rho0 << " kg/m^3, gamma = " << s.eos.gamma

@@ -171,6 +171,9 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     s.boundary = BoundaryModel::PressureExtrapolation;
     s.boundaryDensityFloor = false;
     s.wallRepulsion = p.wallRepulsion * L.g * L.T;
+    // Particle shifting (off by default) keeps the water under the flat bottom from tearing where it is
+    // in tension, but then the Fn_T = 2 wake nearly vanishes (README, "The water under the body").
+    s.shifting = p.shifting;
     applyCommonOverrides(o, setup);
 
     const TaitEos eos = s.eos;

@@ -29,6 +29,7 @@ struct TransomParams {
     double c0Factor = 10.0;              // c0 / U [-]
     double alpha = 0.02;                 // artificial viscosity [-]
     double wallRepulsion = 1.0;          // Monaghan's wall repulsion strength D / (g T) [-]
+    double shifting = 0.0;               // particle shifting coefficient A [-], 0 = off (README)
 };
 
 // Sizes and times derived from the parameters, in SI units.

@@ -18,9 +18,6 @@ TransomProbe::TransomProbe(const TransomParams& p, const TransomLayout& layout, 
     stationRule_.radius = 2.0 * h;
     stationRule_.dx = layout.dx;
     stationRule_.yMin = -3.0 * layout.T;
-    faceRule_ = stationRule_;
-    faceRule_.halfWidth = 1.5 * layout.dx; // the strip 3 dx wide behind the face
-    faceRule_.yMin = -layout.T;            // above the transom's bottom edge
     const double spacing = p.stationSpacing * layout.T;
     const int n = static_cast<int>(std::floor(p.wakeLengths * layout.lambda0 / spacing + 1e-9)) + 1;
     for (int k = 0; k < n; ++k) xi_.push_back(k * spacing);
@@ -79,9 +76,10 @@ void TransomProbe::resume(const std::filesystem::path& dir, io::CheckpointReader
     if (!matrix_) throw std::runtime_error("cannot append to " + (dir / "eta_xt.dat").string());
 }
 
+// The strip 3 dx wide behind the face; a gap of more than 1.5 dx between the water's particles is air.
 double TransomProbe::wettedHeight(const std::vector<Vec>& fluid, double xt) const {
-    const double top = surfaceElevation(fluid, {xt - faceRule_.halfWidth}, faceRule_)[0];
-    return std::isnan(top) ? 0.0 : std::max(0.0, top + layout_.T);
+    const double dx = layout_.dx;
+    return wettedFaceHeight(fluid, xt - 3.0 * dx, xt, -layout_.T, dx, 1.5 * dx);
 }
 
 void TransomProbe::sample(const Simulation& sim) {

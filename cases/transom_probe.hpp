@@ -3,6 +3,7 @@
 
 #include "cases/bottom_contact.hpp"
 #include "cases/case.hpp"
+#include "cases/face_wetting.hpp"
 #include "cases/free_surface.hpp"
 #include "cases/transom.hpp"
 #include "cases/wake_metrics.hpp"
@@ -33,12 +34,13 @@ struct TransomResults {
 
 // Every sampleInterval: eta at stations xi = 0, spacing, ... behind the transom (free-surface rule of
 // free_surface.hpp, bins one station wide, at least 4 fluid neighbours below within 2h), and the wetted
-// height of the transom face: the top of the highest such particle above the transom's bottom edge in
-// a strip 3 dx wide behind the face, minus that edge (-T); the face counts as dry when it is below
-// kDryHeight T. Under the flat bottom, at stations one station spacing apart from the transom to the
-// bow's knuckle, the gap between the bottom and the top of the water below it by the same rule
-// (bottom_contact.hpp); a station is wetted when the gap is below kDryHeight T. Writes eta.csv,
-// eta_xt.dat (gnuplot nonuniform matrix), and at the end profile.csv and metrics.csv.
+// height of the transom face: the water standing on it from its bottom edge (-T) up, in a strip 3 dx
+// wide behind the face, without a gap of more than 1.5 dx (face_wetting.hpp: a breaker's roof over
+// the cavity does not wet a dry face); the face counts as dry when it is below kDryHeight T. Under the flat
+// bottom, at stations one station spacing apart from the transom to the bow's knuckle, the gap between the
+// bottom and the top of the water below it by the same rule (bottom_contact.hpp); a station is wetted when
+// the gap is below kDryHeight T. Writes eta.csv, eta_xt.dat (gnuplot nonuniform matrix), and at the end
+// profile.csv and metrics.csv.
 class TransomProbe : public Probe {
   public:
     static constexpr double kDryHeight = 0.25; // dry transom: wetted height below this / T
@@ -61,7 +63,6 @@ class TransomProbe : public Probe {
     std::vector<double> xi_;
     std::vector<double> bottomAhead_; // stations under the flat bottom, distance ahead of the transom [m]
     SurfaceRule stationRule_;         // column bins one station wide, from 3 T below still water
-    SurfaceRule faceRule_;            // the strip behind the transom face
     std::filesystem::path dir_;
     std::unique_ptr<io::CsvWriter> csv_;
     std::ofstream matrix_;

@@ -41,10 +41,12 @@ struct PairContext {
 
 // Rates of particle a, summed over its neighbours b.
 struct RateAccumulator {
-    Real drho = 0.0;               // continuity [kg/m^3/s]
-    Real dvx = 0.0, dvy = 0.0;     // momentum, without gravity [m/s^2]
-    Real xsphX = 0.0, xsphY = 0.0; // XSPH sum, without eps [m/s]
-    Real muMax = 0.0;              // max |mu_ab| [m/s]
+    Real drho = 0.0;                 // continuity [kg/m^3/s]
+    Real dvx = 0.0, dvy = 0.0;       // momentum, without gravity [m/s^2]
+    Real xsphX = 0.0, xsphY = 0.0;   // XSPH sum, without eps [m/s]
+    Real muMax = 0.0;                // max |mu_ab| [m/s]
+    Real gradCx = 0.0, gradCy = 0.0; // concentration gradient, for particle shifting [1/m]
+    Real divR = 0.0;                 // divergence of position, for particle shifting [-]
 };
 
 } // namespace sph

@@ -37,6 +37,8 @@ struct ParticleSet {
     std::vector<Vec> drdt;    // transport velocity (XSPH-corrected) [m/s]
     std::vector<Real> drhodt; // density rate [kg/m^3/s]
     std::vector<Real> muMax;  // max_b |h v_ab . r_ab / (r_ab^2 + eta^2)| [m/s], for the time step
+    std::vector<Vec> gradC;   // concentration gradient sum_b V_b grad_a W_ab [1/m], for shifting
+    std::vector<Real> divR;   // divergence of position -sum_b V_b r_ab . grad_a W_ab [-], for shifting
 
     // Calls f(name, role, vector) for every field: the single list that resize and reorder walk.
     template <class Self, class F> static void forEachField(Self& s, F&& f) {
@@ -57,6 +59,8 @@ struct ParticleSet {
         f("transport_velocity", FieldRole::Scratch, s.drdt);
         f("density_rate", FieldRole::Scratch, s.drhodt);
         f("mu_max", FieldRole::Scratch, s.muMax);
+        f("concentration_gradient", FieldRole::Scratch, s.gradC);
+        f("position_divergence", FieldRole::Scratch, s.divR);
     }
 
     int size() const { return static_cast<int>(r.size()); }

@@ -3,9 +3,11 @@
 
 #include "neighbors/cell_grid.hpp"
 #include "solver/pair.hpp"
+#include "solver/particle_shifting.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace sph {
 
@@ -13,6 +15,7 @@ namespace sph {
 template <class... Terms> struct TermList {
     static constexpr bool empty = sizeof...(Terms) == 0;
     template <class Term> using With = TermList<Terms..., Term>;
+    template <class Term> static constexpr bool contains = (std::is_same_v<Term, Terms> || ...);
     static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& acc) {
         (Terms::accumulate(in, q, acc), ...);
     }
@@ -23,14 +26,17 @@ constexpr int kLanes = 8;
 // Neighbour indices gathered before they go through the terms (a dense flow has about 20).
 constexpr int kListCapacity = 256;
 
-// Per-lane partial sums of particle a's rates.
-struct LaneSums {
+// Per-lane partial sums of particle a's rates; the shifting sums only with `withShifting`.
+template <bool withShifting> struct LaneSums {
     Real drho[kLanes] = {};
     Real dvx[kLanes] = {};
     Real dvy[kLanes] = {};
     Real xsphX[kLanes] = {};
     Real xsphY[kLanes] = {};
     Real muMax[kLanes] = {};
+    Real gradCx[kLanes] = {};
+    Real gradCy[kLanes] = {};
+    Real divR[kLanes] = {};
 
     // The lanes summed in a fixed order.
     RateAccumulator total() const {
@@ -42,6 +48,11 @@ struct LaneSums {
             acc.xsphX += xsphX[j];
             acc.xsphY += xsphY[j];
             acc.muMax = std::max(acc.muMax, muMax[j]);
+            if constexpr (withShifting) {
+                acc.gradCx += gradCx[j];
+                acc.gradCy += gradCy[j];
+                acc.divR += divR[j];
+            }
         }
         return acc;
     }
@@ -61,7 +72,7 @@ struct Destination {
 // mu_ab and 1 / rhobar_ab.
 template <class Kernel, class Terms>
 void sumOverList(const RateInputs& in, const Kernel& kernel, const Destination& d, int* list, int count,
-                 LaneSums& sums) {
+                 LaneSums<Terms::template contains<ShiftingSums>>& sums) {
     const Real* const r = in.ps.r.data()->data(); // x0 y0 x1 y1 ...
     const Real* const v = in.ps.v.data()->data();
     const Real* const rho = in.ps.rho.data();
@@ -110,6 +121,11 @@ void sumOverList(const RateInputs& in, const Kernel& kernel, const Destination& 
             sums.xsphX[j] += c.xsphX;
             sums.xsphY[j] += c.xsphY;
             sums.muMax[j] = c.muMax > sums.muMax[j] ? c.muMax : sums.muMax[j];
+            if constexpr (Terms::template contains<ShiftingSums>) {
+                sums.gradCx[j] += c.gradCx;
+                sums.gradCy[j] += c.gradCy;
+                sums.divR[j] += c.divR;
+            }
         }
     }
 }
@@ -125,7 +141,7 @@ RateAccumulator sumOverNeighbors(const RateInputs& in, const neighbors::CellGrid
     const Real support2 = kernel.radius() * kernel.radius();
     const Real rax = r[2 * a], ray = r[2 * a + 1];
     const Destination d{a, rax, ray, in.ps.v[a].x(), in.ps.v[a].y(), in.ps.rho[a]};
-    LaneSums sums;
+    LaneSums<Terms::template contains<ShiftingSums>> sums;
     int list[kListCapacity + kLanes]; // room for the padding of the last block
     int count = 0;
     int rangeBegin[3], rangeEnd[3];
@@ -165,7 +181,8 @@ RateAccumulator sumOverNeighbors(const RateInputs& in, const neighbors::CellGrid
     return sums.total();
 }
 
-// Fills dvdt, drdt, drhodt and muMax of every particle. Fluid particles take FluidTerms, boundary
+// Fills dvdt, drdt, drhodt and muMax of every particle, and gradC and divR when the fluid's terms
+// include the shifting sums (left as they were otherwise). Fluid particles take FluidTerms, boundary
 // particles (dynamic boundary condition) BoundaryTerms; each particle writes only its own rates.
 // drdt = v_a + eps * XSPH sum for fluid, the prescribed velocity v_a for boundary particles.
 // The wall field (the type as a number, for the terms that tell walls from fluid) is set first.
@@ -184,6 +201,10 @@ void computeRates(ParticleSet& ps, const neighbors::CellGrid& grid, const Kernel
             ps.dvdt[a] = Vec(acc.dvx, acc.dvy) + prm.gravity;
             ps.drdt[a] = ps.v[a] + prm.eps * Vec(acc.xsphX, acc.xsphY);
             ps.muMax[a] = acc.muMax;
+            if constexpr (FluidTerms::template contains<ShiftingSums>) {
+                ps.gradC[a] = Vec(acc.gradCx, acc.gradCy);
+                ps.divR[a] = acc.divR;
+            }
         } else {
             RateAccumulator acc;
             if constexpr (!BoundaryTerms::empty)
@@ -192,6 +213,10 @@ void computeRates(ParticleSet& ps, const neighbors::CellGrid& grid, const Kernel
             ps.dvdt[a] = Vec::Zero();
             ps.drdt[a] = ps.v[a];
             ps.muMax[a] = 0.0;
+            if constexpr (FluidTerms::template contains<ShiftingSums>) {
+                ps.gradC[a] = Vec::Zero();
+                ps.divR[a] = 0.0;
+            }
         }
     }
 }

@@ -1,10 +1,11 @@
-// Instantiates the rates pass for each combination of viscosity model, XSPH and wall-repulsion switches
-// and wall coupling.
+// Instantiates the rates pass for each combination of viscosity model, XSPH, wall-repulsion and shifting
+// switches and wall coupling.
 #include "solver/scheme.hpp"
 
 #include "solver/artificial_viscosity.hpp"
 #include "solver/continuity.hpp"
 #include "solver/momentum.hpp"
+#include "solver/particle_shifting.hpp"
 #include "solver/rates.hpp"
 #include "solver/signal_speed.hpp"
 #include "solver/wall_repulsion.hpp"
@@ -29,10 +30,17 @@ constexpr bool wallsOnlyPush(WallCoupling c) {
     return c == WallCoupling::DynamicFloored || c == WallCoupling::ExtrapolatedFloored;
 }
 
+// The fluid's optional terms, each left out of the pass when off.
+struct FluidOptions {
+    bool xsph;
+    bool repulsion;
+    bool shifting;
+};
+
 // Boundary particles: continuity with the dynamic boundary; nothing with the extrapolated wall pressure,
 // whose pass sets their pressure before the rates. Fluid particles: continuity, momentum, XSPH if on,
-// the signal speed, and the wall repulsion if on.
-template <class Viscosity, bool withXsph, bool withRepulsion, WallCoupling coupling>
+// the signal speed, the wall repulsion if on, and the shifting sums if on.
+template <class Viscosity, bool withXsph, bool withRepulsion, bool withShifting, WallCoupling coupling>
 RatesFunction ratesFor() {
     constexpr bool dynamicBoundary =
         coupling == WallCoupling::DynamicFloored || coupling == WallCoupling::Dynamic;
@@ -40,50 +48,59 @@ RatesFunction ratesFor() {
     using Pressure = Momentum<Viscosity, wallsOnlyPush(coupling)>;
     using Base = std::conditional_t<withXsph, TermList<Continuity, Pressure, Xsph, SignalSpeed>,
                                     TermList<Continuity, Pressure, SignalSpeed>>;
-    using FluidTerms = std::conditional_t<withRepulsion, typename Base::template With<WallRepulsion>, Base>;
+    using WithRepulsion =
+        std::conditional_t<withRepulsion, typename Base::template With<WallRepulsion>, Base>;
+    using FluidTerms =
+        std::conditional_t<withShifting, typename WithRepulsion::template With<ShiftingSums>, WithRepulsion>;
     return &computeRates<CubicSplineKernel, FluidTerms, BoundaryTerms>;
 }
 
-template <class Viscosity, bool withXsph, bool withRepulsion> RatesFunction ratesFor(WallCoupling coupling) {
+template <class Viscosity, bool withXsph, bool withRepulsion, bool withShifting>
+RatesFunction ratesFor(WallCoupling coupling) {
     switch (coupling) {
     case WallCoupling::DynamicFloored:
-        return ratesFor<Viscosity, withXsph, withRepulsion, WallCoupling::DynamicFloored>();
+        return ratesFor<Viscosity, withXsph, withRepulsion, withShifting, WallCoupling::DynamicFloored>();
     case WallCoupling::Dynamic:
-        return ratesFor<Viscosity, withXsph, withRepulsion, WallCoupling::Dynamic>();
+        return ratesFor<Viscosity, withXsph, withRepulsion, withShifting, WallCoupling::Dynamic>();
     case WallCoupling::ExtrapolatedFloored:
-        return ratesFor<Viscosity, withXsph, withRepulsion, WallCoupling::ExtrapolatedFloored>();
+        return ratesFor<Viscosity, withXsph, withRepulsion, withShifting,
+                        WallCoupling::ExtrapolatedFloored>();
     case WallCoupling::Extrapolated:
         break;
     }
-    return ratesFor<Viscosity, withXsph, withRepulsion, WallCoupling::Extrapolated>();
+    return ratesFor<Viscosity, withXsph, withRepulsion, withShifting, WallCoupling::Extrapolated>();
 }
 
-template <class Viscosity> RatesFunction ratesFor(bool withXsph, bool withRepulsion, WallCoupling coupling) {
-    if (withRepulsion)
-        return withXsph ? ratesFor<Viscosity, true, true>(coupling)
-                        : ratesFor<Viscosity, false, true>(coupling);
-    return withXsph ? ratesFor<Viscosity, true, false>(coupling)
-                    : ratesFor<Viscosity, false, false>(coupling);
+template <class Viscosity, bool withXsph, bool withRepulsion>
+RatesFunction ratesFor(bool withShifting, WallCoupling coupling) {
+    return withShifting ? ratesFor<Viscosity, withXsph, withRepulsion, true>(coupling)
+                        : ratesFor<Viscosity, withXsph, withRepulsion, false>(coupling);
+}
+
+template <class Viscosity> RatesFunction ratesFor(const FluidOptions& f, WallCoupling coupling) {
+    if (f.repulsion)
+        return f.xsph ? ratesFor<Viscosity, true, true>(f.shifting, coupling)
+                      : ratesFor<Viscosity, false, true>(f.shifting, coupling);
+    return f.xsph ? ratesFor<Viscosity, true, false>(f.shifting, coupling)
+                  : ratesFor<Viscosity, false, false>(f.shifting, coupling);
 }
 
 } // namespace
 
 RatesFunction selectRatesFunction(const SolverSettings& s) {
-    const bool withXsph = s.eps != 0.0;
-    const bool withRepulsion = s.wallRepulsion != 0.0;
+    const FluidOptions fluid{s.eps != 0.0, s.wallRepulsion != 0.0, s.shifting != 0.0};
     const bool dynamic = hasContinuity(s.boundary);
     const WallCoupling coupling =
         dynamic ? (s.boundaryDensityFloor ? WallCoupling::DynamicFloored : WallCoupling::Dynamic)
                 : (s.boundaryDensityFloor ? WallCoupling::ExtrapolatedFloored : WallCoupling::Extrapolated);
     switch (s.viscosity) {
     case ViscosityModel::None:
-        return ratesFor<NoViscosity>(withXsph, withRepulsion, coupling);
+        return ratesFor<NoViscosity>(fluid, coupling);
     case ViscosityModel::Artificial:
         break;
     }
-    if (s.boundaryViscosity != 1.0)
-        return ratesFor<ArtificialViscosityScaledAtWalls>(withXsph, withRepulsion, coupling);
-    return ratesFor<ArtificialViscosity>(withXsph, withRepulsion, coupling);
+    if (s.boundaryViscosity != 1.0) return ratesFor<ArtificialViscosityScaledAtWalls>(fluid, coupling);
+    return ratesFor<ArtificialViscosity>(fluid, coupling);
 }
 
 std::string toString(ViscosityModel v) {
@@ -110,6 +127,8 @@ std::map<std::string, BoundaryModel> boundaryModelsByName() {
     return names;
 }
 
-std::map<std::string, bool> onOffByName() { return {{"on", true}, {"off", false}}; }
+std::map<std::string, bool> onOffByName() {
+    return {{"on", true}, {"off", false}};
+}
 
 } // namespace sph

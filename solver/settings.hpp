@@ -48,6 +48,9 @@ struct SolverSettings {
     // Monaghan's repulsive force of wall and body particles on fluid closer than kWallRepulsionRange dx,
     // of strength D [m^2/s^2] (solver/wall_repulsion.hpp); 0 = off (the term is left out of the pass).
     Real wallRepulsion = 0.0;
+    // Particle shifting after each step, delta r = -A h^2 grad C away from the free surface
+    // (solver/particle_shifting.hpp): the coefficient A [-]; 0 = off (its sums are left out of the pass).
+    Real shifting = 0.0;
     neighbors::Box domain{Vec::Zero(), Vec::Ones()}; // box of the neighbour grid [m]
 
     Real h() const { return hOverDx * dx; }

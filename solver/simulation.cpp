@@ -1,7 +1,8 @@
-// The step recipe: grid, rates, predictor, rates, corrector, filter, equation of state.
+// The step recipe: grid, rates, predictor, rates, corrector, shifting, filter, equation of state.
 #include "solver/simulation.hpp"
 
 #include "solver/mls_filter.hpp"
+#include "solver/particle_shifting.hpp"
 #include "solver/time_step.hpp"
 #include "solver/wall_pressure.hpp"
 
@@ -123,6 +124,11 @@ void Simulation::step() {
     updateDerived(time_ + 0.5 * dt);
     evaluateRates(time_ + 0.5 * dt);
     advance(dt);
+    if (settings_.shifting > 0.0) {
+        ensureGrid();
+        const PhaseTimer timer(profile_.integration);
+        shiftParticles(ps_, grid_, kernel_.radius(), settings_.shifting, kernel_.h());
+    }
 
     time_ += dt;
     dt_ = dt;

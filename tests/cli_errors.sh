@@ -24,6 +24,7 @@ expect_error "c0" --case dam_break --c0 5 --c0-factor 10
 expect_error "boundary" --case dam_break --boundary mirrored
 expect_error "boundary-viscosity" --case dam_break --boundary-viscosity -1
 expect_error "wall-repulsion" --case dam_break --wall-repulsion -1
+expect_error "shifting" --case dam_break --shifting -0.1
 expect_error "boundary-floor" --case dam_break --boundary-floor maybe
 expect_error "no case" --end-time 1
 expect_error "not writable\|cannot create" --case dam_break --output /proc/sph_omp_out
@@ -57,12 +58,15 @@ if (cd "$tmp" && "$exe" --case transom --froude 3 --draft 0.5 --resolution 2 --e
 else
     echo "FAIL: transom config.toml lost --froude, --draft, --boundary, --boundary-viscosity, --boundary-floor, --wall-repulsion, --ramp or --window"; fail=1
 fi
-# The transom's wall repulsion switched off (its default is g T) stays off when rerun from config.toml.
-if (cd "$tmp" && "$exe" --case transom_fn2 --resolution 2 --end-time 0.001 --wall-repulsion 0 --output tr3 >/dev/null &&
-    "$exe" --config tr3/config.toml --output tr4 >/dev/null) && grep -q "^wall-repulsion = 0$" "$tmp/tr4/config.toml"; then
-    echo "ok: transom --wall-repulsion 0 rerun from config.toml"
+# The transom's wall repulsion switched off (its default is g T) stays off, and shifting switched on
+# (default off) stays on, when rerun from config.toml.
+if (cd "$tmp" && "$exe" --case transom_fn2 --resolution 2 --end-time 0.001 --wall-repulsion 0 --shifting 0.08 \
+        --output tr3 >/dev/null &&
+    "$exe" --config tr3/config.toml --output tr4 >/dev/null) && grep -q "^wall-repulsion = 0$" "$tmp/tr4/config.toml" &&
+    grep -q "^shifting = 0.0800000" "$tmp/tr4/config.toml"; then
+    echo "ok: transom --wall-repulsion 0 --shifting 0.08 rerun from config.toml"
 else
-    echo "FAIL: transom --wall-repulsion 0 lost in config.toml"; fail=1
+    echo "FAIL: transom --wall-repulsion 0 or --shifting 0.08 lost in config.toml"; fail=1
 fi
 expect_error "froude" --case transom_fn2 --froude 3
 expect_error "ramp" --case dam_break --ramp 5

@@ -59,3 +59,10 @@ TEST(Threads, WallRepulsionGivesBitwiseIdenticalParticles) {
     o.wallRepulsion = 1.0; // [m^2/s^2], about the square of the surge's speed
     expectBitwiseIdentical(o);
 }
+
+// Particle shifting on (the pass with its sums, and the shift after the corrector).
+TEST(Threads, ShiftingGivesBitwiseIdenticalParticles) {
+    cases::RunOverrides o;
+    o.shifting = 0.08;
+    expectBitwiseIdentical(o);
+}

@@ -1,6 +1,7 @@
 // Unit tests of the transom measurements: free surface, water under the bottom, crests.
 #include "cases/bottom_contact.hpp"
 #include "cases/case.hpp"
+#include "cases/face_wetting.hpp"
 #include "cases/free_surface.hpp"
 #include "cases/transom.hpp"
 #include "cases/wake_metrics.hpp"
@@ -38,6 +39,29 @@ TEST(FreeSurface, FindsTheTopOfAColumnAndSkipsSpray) {
         EXPECT_NEAR(eta[k], top + 0.5 * dx, 1e-9) << "x = " << xs[k]; // not the droplet at y = 2
     }
     EXPECT_TRUE(std::isnan(eta[3])); // no water there
+}
+
+// A face whose lower edge is at y = 0, the strip behind it x in [-0.3, 0): water standing on it to
+// y = 0.6, a roof of water over an air gap from 1.0 to 1.2 (a breaker over the cavity), spray above.
+TEST(FaceWetting, CountsOnlyTheWaterStandingOnTheFace) {
+    const double dx = 0.1;
+    auto column = [&](double from, double to, std::vector<Vec>& fluid) {
+        for (int i = 0; i < 3; ++i)
+            for (double y = from + 0.5 * dx; y < to; y += dx) fluid.emplace_back(-0.3 + (i + 0.5) * dx, y);
+    };
+    std::vector<Vec> wet, dry;
+    column(-0.5, 0.6, wet); // the water below the edge too, as under the body
+    column(1.0, 1.2, wet);
+    wet.emplace_back(-0.15, 2.0);
+    EXPECT_NEAR(wettedFaceHeight(wet, -0.3, 0.0, 0.0, dx, 1.5 * dx), 0.6, 1e-9);
+    column(-0.5, 0.0, dry); // the water leaves the edge: the face is dry under the roof
+    column(0.4, 0.6, dry);
+    // (The highest particle with water below it, the rule before 2026-12-15, read this roof as 0.6.)
+    EXPECT_EQ(wettedFaceHeight(dry, -0.3, 0.0, 0.0, dx, 1.5 * dx), 0.0);
+    EXPECT_EQ(wettedFaceHeight({}, -0.3, 0.0, 0.0, dx, 1.5 * dx), 0.0);
+    std::vector<Vec> outside = wet;
+    for (Vec& p : outside) p.x() += 1.0; // all of it outside the strip
+    EXPECT_EQ(wettedFaceHeight(outside, -0.3, 0.0, 0.0, dx, 1.5 * dx), 0.0);
 }
 
 TEST(BottomContact, GapsUnderAFlatBottom) {
@@ -196,8 +220,8 @@ TEST(Transom, BodySurfaceHasNoHoles) {
 }
 
 // The transom's walls hold suction (extrapolated pressure, no floor) with Monaghan's repulsion of
-// strength g T, at every resolution, the paper's (about its 480,000 particles) included; the options
-// override them.
+// strength g T, without particle shifting, at every resolution, the paper's (about its 480,000
+// particles) included; the options override them.
 TEST(Transom, WallsHoldSuctionWithRepulsionAtEveryResolution) {
     TransomParams p;
     p.froude = 2.5;
@@ -212,15 +236,18 @@ TEST(Transom, WallsHoldSuctionWithRepulsionAtEveryResolution) {
         EXPECT_EQ(s->settings.boundary, BoundaryModel::PressureExtrapolation);
         EXPECT_FALSE(s->settings.boundaryDensityFloor);
         EXPECT_DOUBLE_EQ(s->settings.wallRepulsion, 9.81 * 2.0); // g T, T = 2 m
+        EXPECT_EQ(s->settings.shifting, 0.0);
     }
     RunOverrides dynamic;
     dynamic.boundary = BoundaryModel::Dynamic;
     dynamic.boundaryFloor = true;
     dynamic.wallRepulsion = 0.0;
+    dynamic.shifting = 0.08;
     const CaseSetup chosen = makeTransomSetup(p, dynamic, "transom_fn2.5");
     EXPECT_EQ(chosen.settings.boundary, BoundaryModel::Dynamic);
     EXPECT_TRUE(chosen.settings.boundaryDensityFloor);
     EXPECT_EQ(chosen.settings.wallRepulsion, 0.0);
+    EXPECT_DOUBLE_EQ(chosen.settings.shifting, 0.08);
 }
 
 // The averaging window: 3 lambda0 of travel below Fn_T = 2.25 (an intermittently wet transom), 2 above,

@@ -1,0 +1,37 @@
+// Particle shifting: moves fluid particles down the gradient of their concentration, away from clumps.
+#pragma once
+
+#include "neighbors/cell_grid.hpp"
+#include "solver/pair.hpp"
+
+namespace sph {
+
+// A fluid particle whose divergence of position is below this is on the free surface (2 in the bulk of
+// a 2D lattice, about 1.3 on a flat surface; Lee et al. 2008). Neither it nor any fluid particle within
+// the kernel support of it is shifted.
+constexpr Real kFreeSurfaceDivR = 1.5;
+// The largest shift of one step / h: a safeguard where the concentration gradient is large.
+constexpr Real kShiftingMaxStepOverH = 0.05;
+
+// The sums the shift needs, gathered in the rates pass: the concentration gradient
+// grad C_a = sum_b V_b grad_a W_ab and the divergence of position div r_a = -sum_b V_b r_ab . grad_a W_ab,
+// V_b = m_b / rho_b, over fluid, wall and body neighbours (walls fill the space, so the fluid is not
+// drawn into them).
+struct ShiftingSums {
+    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& acc) {
+        const Real volume = in.ps.m[q.b] / in.ps.rho[q.b];
+        acc.gradCx += volume * q.gx;
+        acc.gradCy += volume * q.gy;
+        acc.divR -= volume * (q.rx * q.gx + q.ry * q.gy);
+    }
+};
+
+// delta r_a = -A h^2 grad C_a, at most kShiftingMaxStepOverH h long, for every fluid particle with no
+// free-surface fluid particle (itself included) within the support `radius` (Lind et al. 2012,
+// J. Comput. Phys. 231, away from the surface; the coefficient in the form of Sun et al. 2017's
+// delta+-SPH, Comput. Phys. Commun. 215: A = CFL Ma (2h)^2 / h^2, 0.08 for CFL 0.2 and Ma 0.1). Uses the
+// gradC and divR of the latest rates pass and a grid valid for the current positions; velocities and
+// densities are left as they are.
+void shiftParticles(ParticleSet& ps, const neighbors::CellGrid& grid, Real radius, Real A, Real h);
+
+} // namespace sph

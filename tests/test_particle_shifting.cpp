@@ -1,0 +1,153 @@
+// Unit tests of particle shifting: its sums on a lattice, a displaced particle moved back toward its
+// site, the free surface and its vicinity left alone, the step's cap, positions only and only when on.
+#include "solver/kernel.hpp"
+#include "solver/particle_shifting.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sph;
+using namespace sph::test;
+
+namespace {
+
+constexpr Real kDx = 0.01;
+constexpr int kN = 15; // a 15 x 15 lattice: its centre is more than 2h from every edge
+
+SolverSettings shiftingSettings(Real A) {
+    SolverSettings s = freeSettings(kDx);
+    s.shifting = A;
+    return s;
+}
+
+// The rates pass's sums for ps, in the simulation's order.
+ParticleSet withRates(const ParticleSet& ps, Real A) {
+    Simulation sim(ps, shiftingSettings(A));
+    sim.evaluateRates(0.0);
+    return sim.particles();
+}
+
+int centreId() {
+    return (kN / 2) * kN + kN / 2;
+}
+
+// The particles of ps after one rates pass (before) and then one shift with coefficient A (after), on
+// the simulation's grid.
+struct Shifted {
+    ParticleSet before, after;
+};
+Shifted shifted(const ParticleSet& ps, Real A) {
+    Simulation sim(ps, shiftingSettings(0.08));
+    sim.evaluateRates(0.0);
+    Shifted s{sim.particles(), sim.particles()};
+    const CubicSplineKernel kernel(shiftingSettings(0.08).h());
+    shiftParticles(s.after, sim.grid(), kernel.radius(), A, kernel.h());
+    return s;
+}
+
+// -sum_b V_b r_ab . grad_a W_ab over the lattice sites around one inside the bulk, with the paper's
+// eq. 3 kernel derivative written out independently of solver/kernel.hpp: r_ab . grad W = r dW/dr.
+Real latticeDivR(Real h) {
+    const Real aD = 10.0 / (7.0 * M_PI * h * h);
+    Real sum = 0.0;
+    for (int i = -4; i <= 4; ++i)
+        for (int j = -4; j <= 4; ++j) {
+            const Real r = kDx * std::sqrt(Real(i * i + j * j));
+            const Real q = r / h;
+            if (r == 0.0 || q >= 2.0) continue;
+            const Real dWdr =
+                q < 1.0 ? aD * (-3.0 * q + 2.25 * q * q) / h : -aD * 0.75 * (2.0 - q) * (2.0 - q) / h;
+            sum -= kDx * kDx * r * dWdr;
+        }
+    return sum;
+}
+
+} // namespace
+
+// In the bulk of a regular lattice div r is the lattice sum (2 = d in the continuum; 2.02 for the cubic
+// spline at h = 1.3 dx) and grad C = 0 by symmetry; at the top row div r falls below the free surface's
+// threshold (about half the neighbours are missing), at the second it is above it.
+TEST(Shifting, SumsOnALattice) {
+    const ParticleSet out = withRates(lattice(kN, kDx, 1000.0), 0.08);
+    const int c = indexOfId(out, centreId());
+    EXPECT_NEAR(out.divR[c], latticeDivR(shiftingSettings(0.08).h()), 1e-12);
+    EXPECT_NEAR(out.divR[c], 2.0, 0.05); // the continuum's d = 2, within the lattice sum's error
+    EXPECT_LT(out.gradC[c].norm() * kDx, 1e-12);
+    const int top = indexOfId(out, (kN / 2) * kN + kN - 1); // middle of the top row
+    EXPECT_LT(out.divR[top], kFreeSurfaceDivR);
+    EXPECT_GT(out.divR[top], 0.5);
+    EXPECT_GT(out.divR[indexOfId(out, (kN / 2) * kN + kN - 2)], kFreeSurfaceDivR);
+    // C rises into the fluid: the gradient at the top row points down.
+    EXPECT_LT(out.gradC[top].y(), 0.0);
+}
+
+// A particle pushed toward one neighbour sits in a concentration that rises toward it: the shift moves
+// it back toward its lattice site, and by no more than the cap.
+TEST(Shifting, MovesADisplacedParticleBackTowardItsSite) {
+    ParticleSet ps = lattice(kN, kDx, 1000.0);
+    const int c = indexOfId(ps, centreId());
+    const Vec site = ps.r[c];
+    ps.r[c] += Vec(0.3 * kDx, 0.1 * kDx);
+    const Shifted s = shifted(ps, 0.08);
+    const int a = indexOfId(s.after, centreId());
+    const Real before = (s.before.r[a] - site).norm();
+    const Real after = (s.after.r[a] - site).norm();
+    const Real h = shiftingSettings(0.08).h();
+    EXPECT_LT(after, 0.99 * before); // at least 1% of the way back in one step
+    EXPECT_LE(before - after, kShiftingMaxStepOverH * h * (1.0 + 1e-12));
+    // A large coefficient is held at the cap.
+    const Shifted capped = shifted(ps, 1000.0);
+    const int b = indexOfId(capped.after, centreId());
+    EXPECT_NEAR((capped.after.r[b] - capped.before.r[b]).norm(), kShiftingMaxStepOverH * h, 1e-12 * h);
+}
+
+// Neither the free surface (the lattice's edges) nor the fluid within 2h of it is shifted, nor are
+// wall particles; the jittered bulk is.
+TEST(Shifting, LeavesTheSurfaceItsVicinityAndWallsAlone) {
+    ParticleSet ps = lattice(kN, kDx, 1000.0, 0.1, 7);
+    for (int a = 0; a < ps.size(); ++a)
+        if (ps.r[a].y() < -0.5 * (kN - 1) * kDx + 0.5 * kDx) ps.type[a] = ParticleType::Wall; // bottom row
+    const Shifted s = shifted(ps, 0.08);
+    const Real radius2 = std::pow(CubicSplineKernel(shiftingSettings(0.08).h()).radius(), 2);
+    int moved = 0, surface = 0;
+    for (int a = 0; a < s.after.size(); ++a) {
+        const bool still = s.after.r[a] == s.before.r[a];
+        bool nearSurface = false;
+        for (int b = 0; b < s.before.size(); ++b)
+            nearSurface |= s.before.isFluid(b) && s.before.divR[b] < kFreeSurfaceDivR &&
+                           (s.before.r[a] - s.before.r[b]).squaredNorm() < radius2;
+        if (!s.before.isFluid(a) || nearSurface) {
+            EXPECT_TRUE(still) << "particle " << s.before.id[a];
+        } else {
+            moved += still ? 0 : 1;
+        }
+        surface += s.before.isFluid(a) && s.before.divR[a] < kFreeSurfaceDivR ? 1 : 0;
+        // The top two rows lie within 2h = 2.6 dx of the top row's surface.
+        if (s.before.r[a].y() > 0.5 * (kN - 1) * kDx - 1.5 * kDx) {
+            EXPECT_TRUE(still) << "top-row particle " << s.before.id[a];
+        }
+    }
+    EXPECT_GT(surface, 2 * kN); // the left, right and top edges (41 of their particles)
+    EXPECT_GT(moved, 20);       // the jittered bulk was shifted
+}
+
+// One step with and without shifting from the same jittered lattice: the velocities and densities are
+// bitwise the same (the shifting sums are their own accumulators, the shift moves positions only), the
+// positions are not.
+TEST(Shifting, MovesOnlyPositionsAndOnlyWhenOn) {
+    const ParticleSet start = lattice(kN, kDx, 1000.0, 0.1, 3);
+    Simulation off(start, shiftingSettings(0.0));
+    Simulation on(start, shiftingSettings(0.08));
+    off.step();
+    on.step();
+    const ParticleSet& a = off.particles();
+    const ParticleSet& b = on.particles();
+    ASSERT_EQ(a.id, b.id);
+    EXPECT_EQ(a.v, b.v);
+    EXPECT_EQ(a.rho, b.rho);
+    int moved = 0;
+    for (int k = 0; k < a.size(); ++k) moved += a.r[k] != b.r[k] ? 1 : 0;
+    EXPECT_GT(moved, 20);
+}
