@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     app.add_option("--shifting", o.shifting,
                    "Particle shifting after each step, delta r = -A h^2 grad C, away from the free surface "
                    "(keeps the water from tearing where it is in tension): the coefficient A [-], 0 = off; "
-                   "default 0 (the transom: 0.08 keeps the water on the body's flat bottom; README)");
+                   "default 0 (0.08 keeps the transom's water on the body's flat bottom; README)");
     app.add_option("--boundary-viscosity", o.boundaryViscosity,
                    "Factor on alpha between fluid and wall/body particles [-], 0 = free-slip walls; "
                    "default: the case's");

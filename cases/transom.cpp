@@ -172,7 +172,8 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     s.boundaryDensityFloor = false;
     s.wallRepulsion = p.wallRepulsion * L.g * L.T;
     // Particle shifting (off by default) keeps the water under the flat bottom from tearing where it is
-    // in tension, but then the Fn_T = 2 wake nearly vanishes (README, "The water under the body").
+    // in tension, but then the wakes flatten and the transoms wet, against the paper's regime (README,
+    // "The water under the body").
     s.shifting = p.shifting;
     applyCommonOverrides(o, setup);
 

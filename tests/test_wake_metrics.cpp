@@ -222,7 +222,7 @@ TEST(Transom, BodySurfaceHasNoHoles) {
 // The transom's walls hold suction (extrapolated pressure, no floor) with Monaghan's repulsion of
 // strength g T, without particle shifting, at every resolution, the paper's (about its 480,000
 // particles) included; the options override them.
-TEST(Transom, WallsHoldSuctionWithRepulsionAtEveryResolution) {
+TEST(Transom, WallsAndShiftingAtEveryResolution) {
     TransomParams p;
     p.froude = 2.5;
     p.draft = 2.0;
