@@ -8,11 +8,21 @@
 namespace sph::cases {
 
 // The water standing on a face from its lower edge at y = edgeY: of the fluid particles in the strip
-// x in [xLo, xHi), y >= edgeY, sorted by height, the run that starts within dx of the edge and goes on
-// while consecutive heights differ by at most maxGap. The wetted height is the top (y + dx/2) of the
-// run's last particle above the edge, 0 without a particle within dx of the edge (a dry face). Water
-// that does not reach down to the edge (a sheet of spray or a breaker's roof over the cavity behind a
-// dry transom) is not counted.
-Real wettedFaceHeight(const std::vector<Vec>& fluid, Real xLo, Real xHi, Real edgeY, Real dx, Real maxGap);
+// x in [xLo, xHi), y >= edgeY, that have at least minBelow fluid neighbours below them within radius
+// (water, not a droplet or thin spray: the free-surface rule's test), sorted by height, the run that
+// starts within dx of the edge and goes on while consecutive heights differ by at most maxGap. The
+// wetted height is the top (y + dx/2) of the run's last particle above the edge, 0 without such a
+// particle within dx of the edge (a dry face). Water that does not reach down to the edge (a breaker's
+// roof over the cavity behind a dry transom) is not counted.
+struct FaceRule {
+    Real xLo = 0.0, xHi = 0.0; // the strip [m]
+    Real edgeY = 0.0;          // the face's lower edge [m]
+    Real dx = 0.0;             // particle spacing [m]
+    Real maxGap = 0.0;         // the largest gap within the water [m]
+    Real radius = 0.0;         // neighbour radius of the water test [m]
+    int minBelow = 4;          // fluid neighbours below a particle of water [-]
+};
+
+Real wettedFaceHeight(const std::vector<Vec>& fluid, const FaceRule& rule);
 
 } // namespace sph::cases

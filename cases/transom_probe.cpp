@@ -76,10 +76,13 @@ void TransomProbe::resume(const std::filesystem::path& dir, io::CheckpointReader
     if (!matrix_) throw std::runtime_error("cannot append to " + (dir / "eta_xt.dat").string());
 }
 
-// The strip 3 dx wide behind the face; a gap of more than 1.5 dx between the water's particles is air.
+// The strip 3 dx wide behind the face; a gap of more than 1.5 dx between the water's particles is air;
+// water has 4 fluid neighbours below it within 2h, as for the free surface.
 double TransomProbe::wettedHeight(const std::vector<Vec>& fluid, double xt) const {
     const double dx = layout_.dx;
-    return wettedFaceHeight(fluid, xt - 3.0 * dx, xt, -layout_.T, dx, 1.5 * dx);
+    const FaceRule rule{xt - 3.0 * dx,        xt, -layout_.T, dx, 1.5 * dx, stationRule_.radius,
+                        stationRule_.minBelow};
+    return wettedFaceHeight(fluid, rule);
 }
 
 void TransomProbe::sample(const Simulation& sim) {

@@ -34,13 +34,13 @@ struct TransomResults {
 
 // Every sampleInterval: eta at stations xi = 0, spacing, ... behind the transom (free-surface rule of
 // free_surface.hpp, bins one station wide, at least 4 fluid neighbours below within 2h), and the wetted
-// height of the transom face: the water standing on it from its bottom edge (-T) up, in a strip 3 dx
-// wide behind the face, without a gap of more than 1.5 dx (face_wetting.hpp: a breaker's roof over
-// the cavity does not wet a dry face); the face counts as dry when it is below kDryHeight T. Under the flat
-// bottom, at stations one station spacing apart from the transom to the bow's knuckle, the gap between the
-// bottom and the top of the water below it by the same rule (bottom_contact.hpp); a station is wetted when
-// the gap is below kDryHeight T. Writes eta.csv, eta_xt.dat (gnuplot nonuniform matrix), and at the end
-// profile.csv and metrics.csv.
+// height of the transom face: the water (the same neighbour test) standing on it from its bottom edge
+// (-T) up, in a strip 3 dx wide behind the face, without a gap of more than 1.5 dx (face_wetting.hpp:
+// neither a droplet nor a breaker's roof over the cavity wets a dry face); the face counts as dry when it is
+// below kDryHeight T. Under the flat bottom, at stations one station spacing apart from the transom to the
+// bow's knuckle, the gap between the bottom and the top of the water below it by the same rule
+// (bottom_contact.hpp); a station is wetted when the gap is below kDryHeight T. Writes eta.csv, eta_xt.dat
+// (gnuplot nonuniform matrix), and at the end profile.csv and metrics.csv.
 class TransomProbe : public Probe {
   public:
     static constexpr double kDryHeight = 0.25; // dry transom: wetted height below this / T

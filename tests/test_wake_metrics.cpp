@@ -42,26 +42,32 @@ TEST(FreeSurface, FindsTheTopOfAColumnAndSkipsSpray) {
 }
 
 // A face whose lower edge is at y = 0, the strip behind it x in [-0.3, 0): water standing on it to
-// y = 0.6, a roof of water over an air gap from 1.0 to 1.2 (a breaker over the cavity), spray above.
+// y = 0.6, a roof of water over an air gap from 1.0 to 1.2 (a breaker over the cavity), spray above;
+// or the water leaving the edge (a dry face) with a roof above it, or spray at the edge over a cavity.
 TEST(FaceWetting, CountsOnlyTheWaterStandingOnTheFace) {
     const double dx = 0.1;
     auto column = [&](double from, double to, std::vector<Vec>& fluid) {
-        for (int i = 0; i < 3; ++i)
+        for (int i = -3; i < 6; ++i) // the strip and 3 dx beyond it on each side
             for (double y = from + 0.5 * dx; y < to; y += dx) fluid.emplace_back(-0.3 + (i + 0.5) * dx, y);
     };
-    std::vector<Vec> wet, dry;
+    FaceRule rule{-0.3, 0.0, 0.0, dx, 1.5 * dx, 0.26, 4};
+    std::vector<Vec> wet, dry, droplet;
     column(-0.5, 0.6, wet); // the water below the edge too, as under the body
     column(1.0, 1.2, wet);
     wet.emplace_back(-0.15, 2.0);
-    EXPECT_NEAR(wettedFaceHeight(wet, -0.3, 0.0, 0.0, dx, 1.5 * dx), 0.6, 1e-9);
+    EXPECT_NEAR(wettedFaceHeight(wet, rule), 0.6, 1e-9);
     column(-0.5, 0.0, dry); // the water leaves the edge: the face is dry under the roof
     column(0.4, 0.6, dry);
     // (The highest particle with water below it, the rule before 2026-12-15, read this roof as 0.6.)
-    EXPECT_EQ(wettedFaceHeight(dry, -0.3, 0.0, 0.0, dx, 1.5 * dx), 0.0);
-    EXPECT_EQ(wettedFaceHeight({}, -0.3, 0.0, 0.0, dx, 1.5 * dx), 0.0);
+    EXPECT_EQ(wettedFaceHeight(dry, rule), 0.0);
+    column(-1.0, -0.5, droplet);       // the water has dropped 0.5 below the edge
+    droplet.emplace_back(-0.15, 0.05); // two particles of spray at the edge: not water
+    droplet.emplace_back(-0.15, 0.18);
+    EXPECT_EQ(wettedFaceHeight(droplet, rule), 0.0);
+    EXPECT_EQ(wettedFaceHeight({}, rule), 0.0);
     std::vector<Vec> outside = wet;
-    for (Vec& p : outside) p.x() += 1.0; // all of it outside the strip
-    EXPECT_EQ(wettedFaceHeight(outside, -0.3, 0.0, 0.0, dx, 1.5 * dx), 0.0);
+    for (Vec& p : outside) p.x() += 2.0; // all of it beyond the strip
+    EXPECT_EQ(wettedFaceHeight(outside, rule), 0.0);
 }
 
 TEST(BottomContact, GapsUnderAFlatBottom) {
