@@ -80,8 +80,7 @@ void TransomProbe::resume(const std::filesystem::path& dir, io::CheckpointReader
 // water has 4 fluid neighbours below it within 2h, as for the free surface.
 double TransomProbe::wettedHeight(const std::vector<Vec>& fluid, double xt) const {
     const double dx = layout_.dx;
-    const FaceRule rule{xt - 3.0 * dx,        xt, -layout_.T, dx, 1.5 * dx, stationRule_.radius,
-                        stationRule_.minBelow};
+    const FaceRule rule{xt - 3.0 * dx, xt, -layout_.T, 1.5 * dx, stationRule_};
     return wettedFaceHeight(fluid, rule);
 }
 

@@ -22,13 +22,6 @@ SolverSettings shiftingSettings(Real A) {
     return s;
 }
 
-// The rates pass's sums for ps, in the simulation's order.
-ParticleSet withRates(const ParticleSet& ps, Real A) {
-    Simulation sim(ps, shiftingSettings(A));
-    sim.evaluateRates(0.0);
-    return sim.particles();
-}
-
 int centreId() {
     return (kN / 2) * kN + kN / 2;
 }
@@ -70,7 +63,7 @@ Real latticeDivR(Real h) {
 // spline at h = 1.3 dx) and grad C = 0 by symmetry; at the top row div r falls below the free surface's
 // threshold (about half the neighbours are missing), at the second it is above it.
 TEST(Shifting, SumsOnALattice) {
-    const ParticleSet out = withRates(lattice(kN, kDx, 1000.0), 0.08);
+    const ParticleSet out = shifted(lattice(kN, kDx, 1000.0), 0.08).before;
     const int c = indexOfId(out, centreId());
     EXPECT_NEAR(out.divR[c], latticeDivR(shiftingSettings(0.08).h()), 1e-12);
     EXPECT_NEAR(out.divR[c], 2.0, 0.05); // the continuum's d = 2, within the lattice sum's error

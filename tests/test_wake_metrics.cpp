@@ -50,7 +50,10 @@ TEST(FaceWetting, CountsOnlyTheWaterStandingOnTheFace) {
         for (int i = -3; i < 6; ++i) // the strip and 3 dx beyond it on each side
             for (double y = from + 0.5 * dx; y < to; y += dx) fluid.emplace_back(-0.3 + (i + 0.5) * dx, y);
     };
-    FaceRule rule{-0.3, 0.0, 0.0, dx, 1.5 * dx, 0.26, 4};
+    SurfaceRule water;
+    water.radius = 0.26;
+    water.dx = dx;
+    const FaceRule rule{-0.3, 0.0, 0.0, 1.5 * dx, water};
     std::vector<Vec> wet, dry, droplet;
     column(-0.5, 0.6, wet); // the water below the edge too, as under the body
     column(1.0, 1.2, wet);
