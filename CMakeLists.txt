@@ -21,7 +21,7 @@ endif()
 
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(VTK REQUIRED COMPONENTS IOXML CommonCore CommonDataModel)
+find_package(VTK REQUIRED COMPONENTS IOXML CommonCore CommonDataModel CommonMisc)
 find_package(CLI11 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)

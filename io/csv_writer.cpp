@@ -3,8 +3,11 @@
 
 #include "io/checkpoint.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <iomanip>
 #include <stdexcept>
+#include <system_error>
 
 namespace sph::io {
 
@@ -29,10 +32,19 @@ CsvWriter::CsvWriter(const std::filesystem::path& path, const std::vector<std::s
 void CsvWriter::writeRow(const std::vector<double>& values) {
     if (values.size() != columns_)
         throw std::logic_error("CSV row size does not match header of " + path_.string());
+    const std::streampos before = out_.tellp();
+    errno = 0;
     for (size_t k = 0; k < values.size(); ++k) out_ << (k ? "," : "") << values[k];
     out_ << '\n';
     out_.flush();
-    if (!out_) throw std::runtime_error("write failed for " + path_.string());
+    if (!out_) {
+        const int err = errno;
+        out_.close();
+        std::error_code ec; // cut the partial row, so the file stays a whole CSV
+        if (before >= 0) std::filesystem::resize_file(path_, static_cast<std::uintmax_t>(before), ec);
+        throw std::runtime_error("cannot write " + path_.string() + ": " +
+                                 (err != 0 ? std::strerror(err) : "write failed"));
+    }
 }
 
 } // namespace sph::io

@@ -1,8 +1,11 @@
 // VTU output through vtkXMLUnstructuredGridWriter: appended raw binary, UInt64 headers.
 #include "io/vtu_writer.hpp"
 
+#include "io/atomic_file.hpp"
+
 #include <vtkCellArray.h>
 #include <vtkCellType.h>
+#include <vtkErrorCode.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
@@ -121,19 +124,19 @@ void writeVtu(const std::filesystem::path& path, const ParticleSet& ps,
         grid->GetPointData()->AddArray(array);
     }
 
-    std::filesystem::path tmp = path;
-    tmp += ".tmp";
+    // VTK writes into memory, then the bytes go to disk through writeFileAtomically, which checks every
+    // write (VTK's file stream missed a full disk and left a truncated frame) and leaves no partial file.
     vtkNew<vtkXMLUnstructuredGridWriter> writer;
-    writer->SetFileName(tmp.string().c_str());
+    writer->WriteToOutputStringOn();
     writer->SetInputData(grid);
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
     writer->SetCompressorTypeToNone();
     writer->SetHeaderTypeToUInt64();
-    if (writer->Write() != 1) throw std::runtime_error("VTK could not write " + tmp.string());
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) throw std::runtime_error("cannot rename " + tmp.string() + ": " + ec.message());
+    if (writer->Write() != 1)
+        throw std::runtime_error("cannot write " + path.string() + ": VTK error " +
+                                 vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode()));
+    writeFileAtomically(path, writer->GetOutputString());
 }
 
 FrameSeries::FrameSeries(const std::filesystem::path& outputDir, const std::string& name,

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Bad input gets one clear line on stderr and a non-zero exit, and writes nothing.
+# Bad input gets one clear line on stderr and a non-zero exit, and writes nothing; a run owns its output
+# folder (a second run into it is refused), and a full disk is named and leaves whole files.
 set -u
 exe=$1
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+trap 'umount "$tmp/small" 2>/dev/null; rm -rf "$tmp"' EXIT
 fail=0
 
 expect_error() {  # expect_error "pattern" args...
@@ -29,7 +30,7 @@ expect_error "boundary-floor" --case dam_break --boundary-floor maybe
 expect_error "no case" --end-time 1
 expect_error "not writable\|cannot create" --case dam_break --output /proc/sph_omp_out
 printf 'case = "dam_break"\nresolutoin = 3\n' > "$tmp/bad.toml"
-expect_error "resolutoin" --config "$tmp/bad.toml"
+expect_error "unknown option 'resolutoin' in $tmp/bad.toml (did you mean 'resolution'?)" --config "$tmp/bad.toml"
 printf 'case = "dam_break"\nresolution = [[[\n' > "$tmp/broken.toml"
 expect_error "." --config "$tmp/broken.toml"
 expect_error "." --config "$tmp/missing.toml"
@@ -63,8 +64,8 @@ fi
 if (cd "$tmp" && "$exe" --case transom_fn2 --resolution 2 --end-time 0.001 --wall-repulsion 0 --shifting 0.08 \
         --output tr3 >/dev/null &&
     "$exe" --config tr3/config.toml --output tr4 >/dev/null) && grep -q "^wall-repulsion = 0$" "$tmp/tr4/config.toml" &&
-    grep -q "^shifting = 0.0800000" "$tmp/tr4/config.toml"; then
-    echo "ok: transom --wall-repulsion 0 --shifting 0.08 rerun from config.toml"
+    grep -q "^shifting = 0.08$" "$tmp/tr4/config.toml" && grep -q "^cfl = 0.2$" "$tmp/tr4/config.toml"; then
+    echo "ok: transom --wall-repulsion 0 --shifting 0.08 rerun from config.toml (numbers in their shortest form)"
 else
     echo "FAIL: transom --wall-repulsion 0 or --shifting 0.08 lost in config.toml"; fail=1
 fi
@@ -102,6 +103,41 @@ elif ! cmp -s "$tmp/through/diagnostics.csv" "$tmp/stopped/diagnostics.csv"; the
     echo "FAIL: the resumed run's diagnostics.csv differs from the uninterrupted run's"; fail=1
 else
     echo "ok: SIGINT -> rc 130, $(cat "$tmp/stopped.err"); --resume reproduces the run"
+fi
+# Two runs into one folder: the second, and a --resume of the live run, are refused with one line
+# naming the folder and the first run's process id; the first run's files come out whole.
+(cd "$tmp" && exec "$exe" "${long[@]}" --output busy >/dev/null 2>&1) &
+pid=$!
+for _ in $(seq 100); do [ -f "$tmp/busy/config.toml" ] && break; sleep 0.1; done
+expect_error "output folder 'busy' is in use by another run (process $pid)" "${long[@]}" --output busy
+expect_error "output folder 'busy' is in use by another run (process $pid)" --resume busy
+wait $pid; rc=$?
+if [ "$rc" -ne 0 ] || ! cmp -s "$tmp/through/diagnostics.csv" "$tmp/busy/diagnostics.csv" ||
+    ! cmp -s "$tmp/through/front.csv" "$tmp/busy/front.csv"; then
+    echo "FAIL: the first run into a shared folder ended with rc $rc or its files differ from a lone run's"; fail=1
+else
+    echo "ok: the first run into a shared folder is whole"
+fi
+# A full disk (a 300 kB tmpfs, where mounting is allowed): exit 1, one line naming the cause and the
+# file, no partial frame, the .pvd whole (every frame it lists exists).
+small="$tmp/small"
+mkdir -p "$small"
+if mount -t tmpfs -o size=300k tmpfs "$small" 2>/dev/null; then
+    err=$(cd "$tmp" && "$exe" "${long[@]}" --output small/run 2>&1 >/dev/null); rc=$?
+    last=$(printf '%s\n' "$err" | tail -1)
+    listed=$(grep -o 'file="[^"]*"' "$small/run/dam_break.pvd" | sed 's/file="//; s/"//')
+    missing=0; for f in $listed; do [ -f "$small/run/$f" ] || missing=1; done
+    frames=$(find "$small/run/frames" -name 'frame_*' | wc -l)
+    if [ "$rc" -ne 1 ] || ! printf '%s' "$last" | grep -q "cannot write .*: No space left on device" ||
+        printf '%s' "$last" | grep -q '\.tmp' || [ "$missing" -ne 0 ] ||
+        [ "$frames" -ne "$(printf '%s\n' "$listed" | grep -c .)" ]; then
+        echo "FAIL: full disk gave rc $rc, '$last', $frames frame files for $(printf '%s\n' "$listed" | grep -c .) listed"; fail=1
+    else
+        echo "ok: full disk -> $last ($frames whole frames, all listed)"
+    fi
+    umount "$small"
+else
+    echo "note: cannot mount a tmpfs here: the full-disk check is left to the unit test OutputSafety.*"
 fi
 "$exe" --help | grep -q -- "--resolution" || { echo "FAIL: --help lacks --resolution"; fail=1; }
 "$exe" --list-cases | grep -q "dam_break" || { echo "FAIL: --list-cases lacks dam_break"; fail=1; }

@@ -1,8 +1,8 @@
 // Checkpoint and resume: a run interrupted and resumed writes the same files, bit for bit, as one that
 // ran through; a resume with other options or from a broken checkpoint is refused with the reason.
 #include "cases/registry.hpp"
-#include "cases/run_case.hpp"
-#include "cases/transom.hpp"
+#include "cases/run/run_case.hpp"
+#include "cases/transom/transom.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>

@@ -1,5 +1,5 @@
 // Unit tests of the progress line.
-#include "cases/progress.hpp"
+#include "cases/run/progress.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Smoke tests: every registered case runs a few steps and writes a series that VTK reads back.
 #include "cases/registry.hpp"
-#include "cases/run_case.hpp"
+#include "cases/run/run_case.hpp"
 
 #include <gtest/gtest.h>
 #include <vtkNew.h>

@@ -4,9 +4,9 @@
 #include "cases/dam_break.hpp"
 #include "cases/hydrostatic_tank.hpp"
 #include "cases/registry.hpp"
-#include "cases/run_case.hpp"
-#include "cases/transom.hpp"
-#include "cases/transom_probe.hpp"
+#include "cases/run/run_case.hpp"
+#include "cases/transom/transom.hpp"
+#include "cases/transom/transom_probe.hpp"
 #include "read_csv.hpp"
 
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 #include "cases/dam_break.hpp"
 #include "cases/hydrostatic_tank.hpp"
 #include "cases/registry.hpp"
-#include "cases/run_case.hpp"
+#include "cases/run/run_case.hpp"
 #include "read_csv.hpp"
 
 #include <gtest/gtest.h>

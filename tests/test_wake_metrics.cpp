@@ -1,10 +1,10 @@
 // Unit tests of the transom measurements: free surface, water under the bottom, crests.
-#include "cases/bottom_contact.hpp"
+#include "cases/transom/bottom_contact.hpp"
 #include "cases/case.hpp"
-#include "cases/face_wetting.hpp"
-#include "cases/free_surface.hpp"
-#include "cases/transom.hpp"
-#include "cases/wake_metrics.hpp"
+#include "cases/transom/face_wetting.hpp"
+#include "cases/transom/free_surface.hpp"
+#include "cases/transom/transom.hpp"
+#include "cases/transom/wake_metrics.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,9 +4,9 @@
 #pragma once
 
 #include "cases/case.hpp"
-#include "cases/run_case.hpp"
-#include "cases/transom.hpp"
-#include "cases/transom_probe.hpp"
+#include "cases/run/run_case.hpp"
+#include "cases/transom/transom.hpp"
+#include "cases/transom/transom_probe.hpp"
 #include "read_csv.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,7 @@
 // sph_omp command line: pick a case, override its parameters, run it.
 #include "cases/registry.hpp"
-#include "cases/run_case.hpp"
+#include "cases/run/closest_name.hpp"
+#include "cases/run/run_case.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -22,6 +23,25 @@ std::string caseList() {
     for (const auto& c : sph::cases::registeredCases())
         out += "  " + c.name + ": " + c.description + "; --resolution = " + c.resolutionMeaning + "\n";
     return out;
+}
+
+// CLI11 says "INI was not able to parse KEY" of an unknown key in a config file: name the key, the file
+// and the closest known option instead.
+std::string describeParseError(const CLI::App& app, const CLI::ParseError& e) {
+    const std::string prefix = "INI was not able to parse ";
+    const std::string what = e.what();
+    if (what.rfind(prefix, 0) != 0) return what;
+    const std::string key = what.substr(prefix.size());
+    std::vector<std::string> known;
+    for (const CLI::Option* opt : app.get_options())
+        for (const std::string& name : opt->get_lnames()) known.push_back(name);
+    const CLI::Option* config = app.get_config_ptr();
+    const std::string file =
+        config != nullptr && !config->results().empty() ? config->results().back() : "the config file";
+    std::string line = "unknown option '" + key + "' in " + file;
+    const std::string closest = sph::cases::closestName(key, known);
+    if (!closest.empty()) line += " (did you mean '" + closest + "'?)";
+    return line;
 }
 
 } // namespace
@@ -128,7 +148,7 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::cerr << "sph_omp: error: " << e.what() << "\n";
+        std::cerr << "sph_omp: error: " << describeParseError(app, e) << "\n";
         return 2;
     }
     control.checkpointInterval = 60.0 * checkpointMinutes;

@@ -1,10 +1,10 @@
 // The transom stern cases: geometry, towing ramp, output fields and presets.
-#include "cases/transom.hpp"
+#include "cases/transom/transom.hpp"
 
 #include "cases/geometry.hpp"
 #include "cases/registry.hpp"
-#include "cases/transom_probe.hpp"
-#include "cases/wake_metrics.hpp"
+#include "cases/transom/transom_probe.hpp"
+#include "cases/transom/wake_metrics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,11 +1,13 @@
 // The time loop of a run.
-#include "cases/run_case.hpp"
+#include "cases/run/run_case.hpp"
 
-#include "cases/progress.hpp"
-#include "cases/run_checkpoint.hpp"
+#include "cases/run/progress.hpp"
+#include "cases/run/run_checkpoint.hpp"
 
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
+#include "io/number_format.hpp"
+#include "io/output_lock.hpp"
 #include "io/vtu_writer.hpp"
 #include "solver/diagnostics.hpp"
 #include "solver/equation_of_state.hpp"
@@ -91,26 +93,26 @@ class InterruptGuard {
 
 std::string effectiveConfig(const CaseSetup& setup) {
     const SolverSettings& s = setup.settings;
+    const auto num = [](double v) { return io::shortestDecimal(v); }; // reads back bit for bit
     std::ostringstream out;
-    out << std::setprecision(17); // the keys read back bit for bit
     out << "# sph_omp effective configuration; rerun with: sph_omp --config config.toml\n";
     out << "case = \"" << setup.name << "\"\n";
-    out << "resolution = " << setup.resolution << "\n";
-    out << "end-time = " << setup.endTime << "\n";
-    out << "output-interval = " << setup.outputInterval << "\n";
-    out << "alpha = " << s.alpha << "\n";
-    out << "boundary-viscosity = " << s.boundaryViscosity << "\n";
-    out << "c0 = " << s.eos.c0 << "\n";
-    out << "cfl = " << s.cfl << "\n";
-    out << "eps = " << s.eps << "\n";
+    out << "resolution = " << num(setup.resolution) << "\n";
+    out << "end-time = " << num(setup.endTime) << "\n";
+    out << "output-interval = " << num(setup.outputInterval) << "\n";
+    out << "alpha = " << num(s.alpha) << "\n";
+    out << "boundary-viscosity = " << num(s.boundaryViscosity) << "\n";
+    out << "c0 = " << num(s.eos.c0) << "\n";
+    out << "cfl = " << num(s.cfl) << "\n";
+    out << "eps = " << num(s.eps) << "\n";
     out << "filter-interval = " << s.filterInterval << "\n";
     out << "viscosity = \"" << toString(s.viscosity) << "\"\n";
     out << "boundary = \"" << toString(s.boundary) << "\"\n";
     out << "boundary-floor = \"" << (s.boundaryDensityFloor ? "on" : "off") << "\"\n";
-    out << "density-band = " << s.densityBand << "\n";
-    out << "wall-repulsion = " << s.wallRepulsion << "\n";
-    out << "shifting = " << s.shifting << "\n";
-    for (const auto& [key, value] : setup.configKeys) out << key << " = " << value << "\n";
+    out << "density-band = " << num(s.densityBand) << "\n";
+    out << "wall-repulsion = " << num(s.wallRepulsion) << "\n";
+    out << "shifting = " << num(s.shifting) << "\n";
+    for (const auto& [key, value] : setup.configKeys) out << key << " = " << num(value) << "\n";
     out << std::setprecision(6) << "# derived: dx = " << s.dx << " m, h = " << s.h()
         << " m (h/dx = " << s.hOverDx << "), rho0 = " << s.eos.rho0 << " kg/m^3, gamma = " << s.eos.gamma
         << ", c0 / reference speed = " << s.eos.c0 / setup.referenceSpeed << ", gravity ramp "
@@ -150,7 +152,6 @@ RunOutputs openOutputs(CaseSetup& setup, const std::filesystem::path& outputDir,
         "time_s",   "step", "dt_s", "kinetic_energy_J_per_m", "max_density_deviation", "max_speed_m_per_s",
         "particles"};
     if (!resume) {
-        io::prepareOutputFolder(outputDir);
         io::writeFileAtomically(outputDir / "config.toml", config);
         for (auto& probe : setup.probes) probe->open(outputDir);
         RunOutputs out{io::FrameSeries(outputDir, setup.name, setup.outputFields, setup.extraFields),
@@ -272,6 +273,8 @@ void logStart(std::ostream& log, const CaseSetup& setup, const Simulation& sim,
 RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std::ostream& log,
                    const RunControl& control) {
     const std::string config = effectiveConfig(setup);
+    if (!control.resume) io::prepareOutputFolder(outputDir);
+    const io::OutputLock lock(outputDir); // held until the run ends; a second run into outputDir is refused
     ResumedRun resumed;
     RunOutputs outputs = openOutputs(setup, outputDir, config, control.resume, resumed);
     Simulation sim(control.resume ? std::move(resumed.particles) : std::move(setup.particles), setup.settings,

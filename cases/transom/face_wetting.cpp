@@ -1,5 +1,5 @@
 // The wetted height of a face from its lower edge (cases/face_wetting.hpp).
-#include "cases/face_wetting.hpp"
+#include "cases/transom/face_wetting.hpp"
 
 #include <algorithm>
 

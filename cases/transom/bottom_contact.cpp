@@ -1,5 +1,5 @@
 // The gap between a flat bottom and the water below it, station by station.
-#include "cases/bottom_contact.hpp"
+#include "cases/transom/bottom_contact.hpp"
 
 #include <algorithm>
 #include <cmath>

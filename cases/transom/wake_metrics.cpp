@@ -1,5 +1,5 @@
 // Mean/RMS profiles and crest detection on the mean profile.
-#include "cases/wake_metrics.hpp"
+#include "cases/transom/wake_metrics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // The progress line of a run.
-#include "cases/progress.hpp"
+#include "cases/run/progress.hpp"
 
 #include <algorithm>
 #include <iomanip>

@@ -1,5 +1,5 @@
 // Sampling the free surface behind the transom and the statistics over the steady window.
-#include "cases/transom_probe.hpp"
+#include "cases/transom/transom_probe.hpp"
 
 #include "solver/simulation.hpp"
 

@@ -1,5 +1,5 @@
 // Writing and reading a run's checkpoint.
-#include "cases/run_checkpoint.hpp"
+#include "cases/run/run_checkpoint.hpp"
 
 #include <sstream>
 #include <stdexcept>

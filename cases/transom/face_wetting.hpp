@@ -1,7 +1,7 @@
 // How high the water stands on a vertical face: the transom's wetted height.
 #pragma once
 
-#include "cases/free_surface.hpp"
+#include "cases/transom/free_surface.hpp"
 #include "solver/types.hpp"
 
 #include <vector>

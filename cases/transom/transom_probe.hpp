@@ -1,12 +1,12 @@
 // The transom probe: eta(xi, t) in the body frame, transom wetting, and the wake statistics.
 #pragma once
 
-#include "cases/bottom_contact.hpp"
+#include "cases/transom/bottom_contact.hpp"
 #include "cases/case.hpp"
-#include "cases/face_wetting.hpp"
-#include "cases/free_surface.hpp"
-#include "cases/transom.hpp"
-#include "cases/wake_metrics.hpp"
+#include "cases/transom/face_wetting.hpp"
+#include "cases/transom/free_surface.hpp"
+#include "cases/transom/transom.hpp"
+#include "cases/transom/wake_metrics.hpp"
 #include "io/csv_writer.hpp"
 
 #include <fstream>

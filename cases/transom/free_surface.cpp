@@ -1,5 +1,5 @@
 // Column-bin free-surface elevation through a cell grid over the candidate particles.
-#include "cases/free_surface.hpp"
+#include "cases/transom/free_surface.hpp"
 
 #include "neighbors/cell_grid.hpp"
 

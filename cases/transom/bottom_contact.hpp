@@ -1,7 +1,7 @@
 // The water under a body's flat bottom: how far below the bottom its surface lies.
 #pragma once
 
-#include "cases/free_surface.hpp"
+#include "cases/transom/free_surface.hpp"
 
 #include <vector>
 
