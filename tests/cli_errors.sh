@@ -89,7 +89,12 @@ expect_error "no checkpoint" --resume "$tmp/run1"
 # Ctrl-C (SIGINT) writes a checkpoint and stops with exit 130; --resume finishes the run, and its
 # diagnostics are those of the same run made without the interruption.
 long=(--case dam_break --resolution 20 --end-time 0.2 --output-interval 0.05)
-(cd "$tmp" && "$exe" "${long[@]}" --output through >/dev/null 2>&1)
+(cd "$tmp" && TERM=xterm-256color "$exe" "${long[@]}" --output through >"$tmp/through.log" 2>&1)
+if grep -q $'\e' "$tmp/through.log"; then
+    echo "FAIL: a run's log (not a terminal) holds an ANSI escape"; fail=1
+else
+    echo "ok: a run's log (not a terminal) holds no ANSI escape"
+fi
 (cd "$tmp" && exec "$exe" "${long[@]}" --output stopped >/dev/null 2>"$tmp/stopped.err") &
 pid=$!
 sleep 1

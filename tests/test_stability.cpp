@@ -1,6 +1,6 @@
 // The stability suite (VALIDATION.md section 5), at coarse resolutions that fit the CTest suite: each
 // setting either runs stably or is stopped by the health monitor with its message, never NaNs in the
-// output. The figures are printed for the README's table.
+// output. The figures are printed for the table in tests/README.md.
 #include "cases/dam_break.hpp"
 #include "cases/hydrostatic_tank.hpp"
 #include "cases/registry.hpp"
@@ -250,7 +250,7 @@ Outcome runTransom(double froude, double alpha, double resolution, double develo
 // T/dx = 2 for 0.75 lambda0 after the ramp, which fits the suite (the wake is too short for a
 // wavelength): stable, no boundary particle lost, no fluid inside the body. The wavelength check at
 // Fn_T = 3, with a developed wake (4 minutes on 2 threads), is the long validation's
-// TransomValidation.HighFroude3 (tests/test_transom_validation.cpp), reported in the README.
+// TransomValidation.HighFroude3 (tests/test_transom_validation.cpp), reported in tests/README.md.
 TEST(Stability, TransomAtFroude3And4) {
     for (double froude : {3.0, 4.0}) {
         cases::TransomResults res;

@@ -85,7 +85,7 @@ inline TransomRun runTransom(double froude, double resolution) {
 //   impact at speed v compresses the water by v / c0). The largest deviation is a few particles where
 //   a crest or spray lands, and it scales like U / c0, not like the bulk's (U / c0)^2: at Fn_T = 2,
 //   T/dx = 3, going from c0 = 10 U to 14.5 U took it from 5.9% to 4.4% and the median from 2.3% to
-//   1.1% (README), so 3% on it would ask for c0 of about 20 U, not a compressibility fix.
+//   1.1% (tests/README.md), so 3% on it would ask for c0 of about 20 U, not a compressibility fix.
 // The ventilation order (the transom drier at Fn_T = 2.5 than at 2; Peltonen et al. 2021: wet at 1.75,
 // critical at 2.66, dry at 3.17) compares two runs: the tests check it themselves.
 inline void expectWithinPhysicalBounds(const TransomRun& run) {

@@ -83,10 +83,11 @@ int main(int argc, char** argv) {
         "Monaghan's repulsive force of wall/body particles on fluid closer than 0.8 dx, strength "
         "D [m^2/s^2] (a safeguard for walls that hold suction, --boundary-floor off), 0 = off; default: "
         "the case's (transom g T, the others 0)");
-    app.add_option("--shifting", o.shifting,
-                   "Particle shifting after each step, delta r = -A h^2 grad C, away from the free surface "
-                   "(keeps the water from tearing where it is in tension): the coefficient A [-], 0 = off; "
-                   "default 0 (0.08 keeps the transom's water on the body's flat bottom; README)");
+    app.add_option(
+        "--shifting", o.shifting,
+        "Particle shifting after each step, delta r = -A h^2 grad C, away from the free surface "
+        "(keeps the water from tearing where it is in tension): the coefficient A [-], 0 = off; "
+        "default 0 (0.08 keeps the transom's water on the body's flat bottom; cases/transom/README.md)");
     app.add_option("--boundary-viscosity", o.boundaryViscosity,
                    "Factor on alpha between fluid and wall/body particles [-], 0 = free-slip walls; "
                    "default: the case's");

@@ -167,13 +167,13 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     // so the water can stay on the body's flat bottom and the Fn_T = 2 transom is partly wet, and
     // Monaghan's repulsion keeps the fluid out of the body, which the suction alone let in (with the
     // dynamic boundary both transoms were dry, and at the paper's resolution fluid got in at the bow's
-    // stem; README, "The transom's walls").
+    // stem; README.md here, "The walls").
     s.boundary = BoundaryModel::PressureExtrapolation;
     s.boundaryDensityFloor = false;
     s.wallRepulsion = p.wallRepulsion * L.g * L.T;
     // Particle shifting (off by default) keeps the water under the flat bottom from tearing where it is
-    // in tension, but then the wakes flatten and the transoms wet, against the paper's regime (README,
-    // "The water under the body").
+    // in tension, but then the wakes flatten and the transoms wet, against the paper's regime (README.md
+    // here, "The water under the body").
     s.shifting = p.shifting;
     applyCommonOverrides(o, setup);
 

@@ -29,7 +29,7 @@ struct TransomParams {
     double c0Factor = 10.0;              // c0 / U [-]
     double alpha = 0.02;                 // artificial viscosity [-]
     double wallRepulsion = 1.0;          // Monaghan's wall repulsion strength D / (g T) [-]
-    double shifting = 0.0;               // particle shifting coefficient A [-], 0 = off (README)
+    double shifting = 0.0; // particle shifting coefficient A [-], 0 = off (cases/transom/README.md)
 };
 
 // Sizes and times derived from the parameters, in SI units.
@@ -56,7 +56,7 @@ TransomLayout transomLayout(const TransomParams& p);
 // The averaging window's travel / lambda0: p.windowLengths if set, else 3 below Fn_T = 2.25 and 2 above.
 // Below about 2.2-2.3 no steady dry-transom flow exists (VALIDATION.md section 3): the transom is wet
 // in bursts of 1-3 s that a window of 1 lambda0 (4 s at Fn_T = 2) samples by chance (dry 28% in one
-// run, 78% in one with D 2% larger; 95% over 3 lambda0; README).
+// run, 78% in one with D 2% larger; 95% over 3 lambda0; README.md here).
 double windowLengthsOf(const TransomParams& p);
 
 // The body outline: x in [transom, transom + L_b], y from the bottom (-T, rising linearly to 0 over
