@@ -8,8 +8,11 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# -fno-math-errno: sqrt without errno, so that the neighbour loops vectorise (errno is never read).
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno")
+# -fno-math-errno: sqrt without errno (errno is never read); -fno-trapping-math: floating-point operations
+# do not trap (no FP exceptions are enabled), so GCC may evaluate both sides of a select and if-convert
+# the pair loops. Without it GCC 12 vectorises none of the term loops ("control flow in loop"). Neither
+# changes a result: no reassociation, no contraction beyond the default.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno -fno-trapping-math")
 
 option(SPH_BUILD_TESTS "Build the CTest suite" ON)
 # Every machine builds its own binary (the README's scripts), so tuning for the build machine is safe;

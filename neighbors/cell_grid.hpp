@@ -44,6 +44,36 @@ class CellGrid {
         return count;
     }
 
+    // The ranges that may hold points after point k (in sorted order) within cellSize of it: the rest of
+    // its row of cells (from k + 1) and the row above; points before k are never needed when each pair
+    // is visited once, from its lower index. Returns how many ranges (at most 2) were written.
+    int forwardRanges(int k, int (&begin)[2], int (&end)[2]) const {
+        const int c = sortedCell_[k];
+        const int cx = c % nx_;
+        const int cy = c / nx_;
+        const int x0 = cx > 0 ? cx - 1 : 0;
+        const int x1 = cx < nx_ - 1 ? cx + 1 : nx_ - 1;
+        int count = 0;
+        const int sameEnd = cellStart_[cy * nx_ + x1 + 1];
+        if (k + 1 < sameEnd) {
+            begin[count] = k + 1;
+            end[count] = sameEnd;
+            ++count;
+        }
+        if (cy + 1 < ny_) {
+            const int b = cellStart_[(cy + 1) * nx_ + x0];
+            const int e = cellStart_[(cy + 1) * nx_ + x1 + 1];
+            if (b < e) {
+                begin[count] = b;
+                end[count] = e;
+                ++count;
+            }
+        }
+        return count;
+    }
+    // Sorted index of the first point of cell row `row` (row = numCellsY() gives the number of points).
+    int rowStart(int row) const { return cellStart_[row * nx_]; }
+
     // Calls f(begin, end) for the three contiguous ranges (rows dy = -1, 0, 1, columns cx-1..cx+1)
     // of sorted points that may lie within cellSize of a point in cell c.
     template <class F> void forEachNeighborRange(int c, F&& f) const {

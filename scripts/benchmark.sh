@@ -57,6 +57,35 @@ done
 # For comparison, the transom with the paper's dynamic boundary (no wall pass) at the largest size.
 bench transom_fn2.5 "${sizes[-1]}" --boundary dynamic --boundary-floor on --wall-repulsion 0
 
+# Levers, each as an interleaved A/B at the largest size on 2 threads (the machine drifts by up to 40%
+# over minutes, so only a ratio measured this way is trusted): OUT/levers.csv, and the medians and ratio.
+ab_csv="$out/levers.csv"
+rm -f "$ab_csv"
+ab_rounds=$([[ $quick == 1 ]] && echo 1 || echo 3)
+ab_entry=${sizes[-1]}
+for round in $(seq "$ab_rounds"); do
+    for loop in gather symmetric; do
+        echo "benchmark: A/B round $round, --pair-loop $loop" >&2
+        OMP_NUM_THREADS=2 OMP_PROC_BIND=true "$exe" --case transom_fn2.5 --particles "${ab_entry%%:*}" \
+            --steps "${ab_entry##*:}" --warmup "$warmup" --repeats "$repeats" --csv "$ab_csv" --pair-loop "$loop" > /dev/null
+    done
+done
+awk -F, '
+NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+{ k = $col["case"]; n[k]++; pss[k, n[k]] = $col["particle_steps_per_s"]; ns[k, n[k]] = $col["ns_per_pair_core"] }
+function med(arr, k, m,   i, j, t, v) {
+    for (i = 1; i <= m; ++i) v[i] = arr[k, i]
+    for (i = 1; i <= m; ++i) for (j = i + 1; j <= m; ++j) if (v[j] < v[i]) { t = v[i]; v[i] = v[j]; v[j] = t }
+    return m % 2 ? v[(m + 1) / 2] : (v[m / 2] + v[m / 2 + 1]) / 2
+}
+END {
+    a = "transom_fn2.5/gather"; b = "transom_fn2.5"
+    printf "lever: each pair once and one neighbour list per step (transom, 2 threads, %d interleaved runs each)\n", n[b]
+    printf "  gather:    %.3g particle-steps/s, %.2f ns/pair/core (medians)\n", med(pss, a, n[a]), med(ns, a, n[a])
+    printf "  symmetric: %.3g particle-steps/s, %.2f ns/pair/core (medians)\n", med(pss, b, n[b]), med(ns, b, n[b])
+    printf "  speed-up of the step: %.2f\n", med(pss, b, n[b]) / med(pss, a, n[a])
+}' "$ab_csv" | tee "$out/levers.txt"
+
 # The table: one line per case and size, the 2-thread figures with the speed-up over 1 thread.
 awk -F, '
 NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }

@@ -17,7 +17,7 @@ template <bool scaledAtWalls> struct MonaghanViscosity {
         Real alpha = in.prm.alpha;
         if constexpr (scaledAtWalls) { // both loaded first: no load under the condition, so it vectorises
             const Real alphaWall = in.prm.alphaBoundary;
-            alpha = in.ps.wall[q.b] != 0.0 ? alphaWall : alpha;
+            alpha = in.ps.wall[q.a] + in.ps.wall[q.b] != 0.0 ? alphaWall : alpha;
         }
         return q.mu < 0.0 ? -alpha * cbar * q.mu * q.rhobarInv : 0.0;
     }

@@ -12,14 +12,26 @@ namespace sph {
 // tension, whose own negative P_a would otherwise draw it onto the wall particles (so fluid got into the
 // transom body at its stem). Between fluid particles, and against walls that hold suction, the sum is
 // the paper's.
+// Each pair acts on both particles with equal and opposite forces: b gets + m_a (...) grad_a W_ab.
+// A pair is "against a wall" when either particle is a wall or body particle (only the fluid side's
+// momentum is used).
 template <class Viscosity, bool wallsOnlyPush = false> struct Momentum {
-    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& acc) {
+    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& a,
+                           RateAccumulator& b) {
         const Real pi = Viscosity::pi(in, q);
         Real pressure = in.ps.pOverRho2[q.a] + in.ps.pOverRho2[q.b];
-        if constexpr (wallsOnlyPush) pressure -= in.ps.wall[q.b] * (pressure < 0.0 ? pressure : 0.0);
-        const Real f = in.ps.m[q.b] * (pressure + pi);
-        acc.dvx -= f * q.gx;
-        acc.dvy -= f * q.gy;
+        if constexpr (wallsOnlyPush) {
+            const Real wa = in.ps.wall[q.a], wb = in.ps.wall[q.b];
+            const Real againstWall = wa > wb ? wa : wb;
+            pressure -= againstWall * (pressure < 0.0 ? pressure : 0.0);
+        }
+        const Real f = pressure + pi;
+        const Real fa = in.ps.m[q.b] * f;
+        const Real fb = in.ps.m[q.a] * f;
+        a.dvx -= fa * q.gx;
+        a.dvy -= fa * q.gy;
+        b.dvx += fb * q.gx;
+        b.dvy += fb * q.gy;
     }
 };
 

@@ -17,12 +17,19 @@ constexpr Real kShiftingMaxStepOverH = 0.05;
 // grad C_a = sum_b V_b grad_a W_ab and the divergence of position div r_a = -sum_b V_b r_ab . grad_a W_ab,
 // V_b = m_b / rho_b, over fluid, wall and body neighbours (walls fill the space, so the fluid is not
 // drawn into them).
+// For b, with grad_b W_ba = -grad_a W_ab: grad C_b gets -V_a grad_a W_ab, div r_b -V_a r_ab . grad_a W_ab.
 struct ShiftingSums {
-    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& acc) {
-        const Real volume = in.ps.m[q.b] / in.ps.rho[q.b];
-        acc.gradCx += volume * q.gx;
-        acc.gradCy += volume * q.gy;
-        acc.divR -= volume * (q.rx * q.gx + q.ry * q.gy);
+    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& a,
+                           RateAccumulator& b) {
+        const Real va = in.ps.m[q.a] / in.ps.rho[q.a];
+        const Real vb = in.ps.m[q.b] / in.ps.rho[q.b];
+        const Real rg = q.rx * q.gx + q.ry * q.gy;
+        a.gradCx += vb * q.gx;
+        a.gradCy += vb * q.gy;
+        a.divR -= vb * rg;
+        b.gradCx -= va * q.gx;
+        b.gradCy -= va * q.gy;
+        b.divR -= va * rg;
     }
 };
 

@@ -11,13 +11,16 @@
 
 namespace sph {
 
-// A compile-time list of physics terms, each with a static accumulate(inputs, pair, accumulator).
+// A compile-time list of physics terms, each with a static accumulate(inputs, pair, a, b) that adds the
+// pair's contribution to particle a's rates and to particle b's (a pass that gathers over all neighbours
+// uses a's only; the symmetric pass of rates_symmetric.hpp both).
 template <class... Terms> struct TermList {
     static constexpr bool empty = sizeof...(Terms) == 0;
     template <class Term> using With = TermList<Terms..., Term>;
     template <class Term> static constexpr bool contains = (std::is_same_v<Term, Terms> || ...);
-    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& acc) {
-        (Terms::accumulate(in, q, acc), ...);
+    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& a,
+                           RateAccumulator& b) {
+        (Terms::accumulate(in, q, a, b), ...);
     }
 };
 
@@ -37,6 +40,21 @@ template <bool withShifting> struct LaneSums {
     Real gradCx[kLanes] = {};
     Real gradCy[kLanes] = {};
     Real divR[kLanes] = {};
+
+    // Adds one pair's contribution to lane j (inside the vectorised loops).
+    void add(int j, const RateAccumulator& c) {
+        drho[j] += c.drho;
+        dvx[j] += c.dvx;
+        dvy[j] += c.dvy;
+        xsphX[j] += c.xsphX;
+        xsphY[j] += c.xsphY;
+        muMax[j] = c.muMax > muMax[j] ? c.muMax : muMax[j];
+        if constexpr (withShifting) {
+            gradCx[j] += c.gradCx;
+            gradCy[j] += c.gradCy;
+            divR[j] += c.divR;
+        }
+    }
 
     // The lanes summed in a fixed order.
     RateAccumulator total() const {
@@ -64,22 +82,64 @@ struct Destination {
     Real rx, ry, vx, vy, rho;
 };
 
+// What the pair loops read of the particles and the constants they need, fixed for one pass.
+struct PairSources {
+    const Real* r;   // x0 y0 x1 y1 ...
+    const Real* v;   // the same for velocities
+    const Real* rho; // densities
+    Real h, eta2;
+    Real support2; // (2h)^2: a pair beyond it adds exactly zero
+    Real minDist;  // two particles at one point: r_ab = 0 gives grad W = 0, not 0 / 0
+
+    template <class Kernel>
+    static PairSources of(const ParticleSet& ps, const RateParams& prm, const Kernel& k) {
+        return {ps.r.data()->data(),     ps.v.data()->data(), ps.rho.data(), prm.h, prm.eta2,
+                k.radius() * k.radius(), 1e-9 * prm.h};
+    }
+};
+
+// The pair quantities of d.a and b, `pad` added to r^2 (0, or enough to push a padding lane outside the
+// support). A pair at or beyond the support gets W = grad W = 0 and v_ab = mu_ab = 0, so every term adds
+// exactly zero for it. One division per pair: X = r (r^2 + eta^2)(rho_a + rho_b) gives 1 / r for the
+// kernel gradient, mu_ab and 1 / rhobar_ab. Inline and branch-free, for the vectorised loops.
+template <class Kernel>
+inline PairContext pairOf(const PairSources& s, const Kernel& kernel, const Destination& d, int b, Real pad) {
+    const Real rx = d.rx - s.r[2 * b];
+    const Real ry = d.ry - s.r[2 * b + 1];
+    const Real r2 = rx * rx + ry * ry + pad;
+    const Real mask = r2 < s.support2 ? 1.0 : 0.0;
+    const Real vx = mask * (d.vx - s.v[2 * b]);
+    const Real vy = mask * (d.vy - s.v[2 * b + 1]);
+    const Real root = std::sqrt(r2);
+    const Real dist = root > s.minDist ? root : s.minDist;
+    const Real rhoSum = d.rho + s.rho[b];
+    const Real invX = 1.0 / (dist * (r2 + s.eta2) * rhoSum);
+    const Real D = dist * invX; // 1 / ((r^2 + eta^2)(rho_a + rho_b))
+    Real W, F;
+    kernel.evaluate(dist, (r2 + s.eta2) * rhoSum * invX, W, F);
+    return PairContext{d.a,
+                       b,
+                       rx,
+                       ry,
+                       vx,
+                       vy,
+                       r2,
+                       W,
+                       F * rx,
+                       F * ry,
+                       2.0 * (r2 + s.eta2) * D,
+                       s.h * (vx * rx + vy * ry) * rhoSum * D};
+}
+
 // Runs the terms over the neighbours list[0..count) of particle d.a, kLanes at a time. The list is padded
-// to whole blocks with a itself, pushed outside the support (W = grad W = 0, v_ab = mu_ab = 0), so a
-// padded lane adds exactly zero. The loop has no branches and no calls, so the compiler vectorises it;
-// each lane keeps its own sums, added in a fixed order at the end, so the result does not depend on the
-// threads. One division per pair: X = r (r^2 + eta^2)(rho_a + rho_b) gives 1 / r for the kernel gradient,
-// mu_ab and 1 / rhobar_ab.
+// to whole blocks with a itself, pushed outside the support, so a padded lane adds exactly zero. The loop
+// has no branches and no calls, so the compiler vectorises it; each lane keeps its own sums, added in a
+// fixed order at the end, so the result does not depend on the threads.
 template <class Kernel, class Terms>
 void sumOverList(const RateInputs& in, const Kernel& kernel, const Destination& d, int* list, int count,
                  LaneSums<Terms::template contains<ShiftingSums>>& sums) {
-    const Real* const r = in.ps.r.data()->data(); // x0 y0 x1 y1 ...
-    const Real* const v = in.ps.v.data()->data();
-    const Real* const rho = in.ps.rho.data();
-    const Real h = in.prm.h;
-    const Real eta2 = in.prm.eta2;
-    const Real outside2 = 16.0 * kernel.radius() * kernel.radius(); // q = 8
-    const Real minDist = 1e-9 * h; // two particles at one point: r_ab = 0 gives grad W = 0, not 0 / 0
+    const PairSources src = PairSources::of(in.ps, in.prm, kernel);
+    const Real outside2 = 16.0 * src.support2; // q = 8
     Real pad[kLanes];
     const int padded = (count + kLanes - 1) / kLanes * kLanes;
     for (int k = count; k < padded; ++k) list[k] = d.a;
@@ -87,45 +147,10 @@ void sumOverList(const RateInputs& in, const Kernel& kernel, const Destination& 
         for (int j = 0; j < kLanes; ++j) pad[j] = first + j < count ? 0.0 : outside2;
 #pragma omp simd
         for (int j = 0; j < kLanes; ++j) {
-            const int b = list[first + j];
-            const Real rx = d.rx - r[2 * b];
-            const Real ry = d.ry - r[2 * b + 1];
-            const Real r2 = rx * rx + ry * ry + pad[j];
-            const Real mask = pad[j] == 0.0 ? 1.0 : 0.0;
-            const Real vx = mask * (d.vx - v[2 * b]);
-            const Real vy = mask * (d.vy - v[2 * b + 1]);
-            const Real root = std::sqrt(r2);
-            const Real dist = root > minDist ? root : minDist;
-            const Real rhoSum = d.rho + rho[b];
-            const Real invX = 1.0 / (dist * (r2 + eta2) * rhoSum);
-            const Real D = dist * invX; // 1 / ((r^2 + eta^2)(rho_a + rho_b))
-            Real W, F;
-            kernel.evaluate(dist, (r2 + eta2) * rhoSum * invX, W, F);
-            const PairContext q{d.a,
-                                b,
-                                rx,
-                                ry,
-                                vx,
-                                vy,
-                                r2,
-                                W,
-                                F * rx,
-                                F * ry,
-                                2.0 * (r2 + eta2) * D,
-                                h * (vx * rx + vy * ry) * rhoSum * D};
-            RateAccumulator c;
-            Terms::accumulate(in, q, c);
-            sums.drho[j] += c.drho;
-            sums.dvx[j] += c.dvx;
-            sums.dvy[j] += c.dvy;
-            sums.xsphX[j] += c.xsphX;
-            sums.xsphY[j] += c.xsphY;
-            sums.muMax[j] = c.muMax > sums.muMax[j] ? c.muMax : sums.muMax[j];
-            if constexpr (Terms::template contains<ShiftingSums>) {
-                sums.gradCx[j] += c.gradCx;
-                sums.gradCy[j] += c.gradCy;
-                sums.divR[j] += c.divR;
-            }
+            const PairContext q = pairOf(src, kernel, d, list[first + j], pad[j]);
+            RateAccumulator c, unused; // b's side is not needed when every particle gathers its own
+            Terms::accumulate(in, q, c, unused);
+            sums.add(j, c);
         }
     }
 }

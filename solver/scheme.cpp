@@ -7,6 +7,7 @@
 #include "solver/momentum.hpp"
 #include "solver/particle_shifting.hpp"
 #include "solver/rates.hpp"
+#include "solver/rates_symmetric.hpp"
 #include "solver/signal_speed.hpp"
 #include "solver/wall_repulsion.hpp"
 #include "solver/xsph.hpp"
@@ -35,13 +36,26 @@ struct FluidOptions {
     bool xsph;
     bool repulsion;
     bool shifting;
+    PairLoop pairLoop;
 };
+
+template <class FluidTerms, class BoundaryTerms>
+void gather(ParticleSet& ps, const NeighborSearch& nbrs, const CubicSplineKernel& kernel,
+            const RateParams& prm) {
+    computeRates<CubicSplineKernel, FluidTerms, BoundaryTerms>(ps, nbrs.grid, kernel, prm);
+}
+
+template <class FluidTerms, class BoundaryTerms>
+void symmetric(ParticleSet& ps, const NeighborSearch& nbrs, const CubicSplineKernel& kernel,
+               const RateParams& prm) {
+    computeRatesSymmetric<CubicSplineKernel, FluidTerms, BoundaryTerms>(ps, nbrs.half, kernel, prm);
+}
 
 // Boundary particles: continuity with the dynamic boundary; nothing with the extrapolated wall pressure,
 // whose pass sets their pressure before the rates. Fluid particles: continuity, momentum, XSPH if on,
 // the signal speed, the wall repulsion if on, and the shifting sums if on.
 template <class Viscosity, bool withXsph, bool withRepulsion, bool withShifting, WallCoupling coupling>
-RatesFunction ratesFor() {
+RatesFunction ratesFor(PairLoop pairLoop) {
     constexpr bool dynamicBoundary =
         coupling == WallCoupling::DynamicFloored || coupling == WallCoupling::Dynamic;
     using BoundaryTerms = std::conditional_t<dynamicBoundary, TermList<Continuity>, TermList<>>;
@@ -52,43 +66,45 @@ RatesFunction ratesFor() {
         std::conditional_t<withRepulsion, typename Base::template With<WallRepulsion>, Base>;
     using FluidTerms =
         std::conditional_t<withShifting, typename WithRepulsion::template With<ShiftingSums>, WithRepulsion>;
-    return &computeRates<CubicSplineKernel, FluidTerms, BoundaryTerms>;
+    return pairLoop == PairLoop::Symmetric ? &symmetric<FluidTerms, BoundaryTerms>
+                                           : &gather<FluidTerms, BoundaryTerms>;
 }
 
 template <class Viscosity, bool withXsph, bool withRepulsion, bool withShifting>
-RatesFunction ratesFor(WallCoupling coupling) {
+RatesFunction ratesFor(WallCoupling coupling, PairLoop pairLoop) {
     switch (coupling) {
     case WallCoupling::DynamicFloored:
-        return ratesFor<Viscosity, withXsph, withRepulsion, withShifting, WallCoupling::DynamicFloored>();
+        return ratesFor<Viscosity, withXsph, withRepulsion, withShifting, WallCoupling::DynamicFloored>(
+            pairLoop);
     case WallCoupling::Dynamic:
-        return ratesFor<Viscosity, withXsph, withRepulsion, withShifting, WallCoupling::Dynamic>();
+        return ratesFor<Viscosity, withXsph, withRepulsion, withShifting, WallCoupling::Dynamic>(pairLoop);
     case WallCoupling::ExtrapolatedFloored:
-        return ratesFor<Viscosity, withXsph, withRepulsion, withShifting,
-                        WallCoupling::ExtrapolatedFloored>();
+        return ratesFor<Viscosity, withXsph, withRepulsion, withShifting, WallCoupling::ExtrapolatedFloored>(
+            pairLoop);
     case WallCoupling::Extrapolated:
         break;
     }
-    return ratesFor<Viscosity, withXsph, withRepulsion, withShifting, WallCoupling::Extrapolated>();
+    return ratesFor<Viscosity, withXsph, withRepulsion, withShifting, WallCoupling::Extrapolated>(pairLoop);
 }
 
 template <class Viscosity, bool withXsph, bool withRepulsion>
-RatesFunction ratesFor(bool withShifting, WallCoupling coupling) {
-    return withShifting ? ratesFor<Viscosity, withXsph, withRepulsion, true>(coupling)
-                        : ratesFor<Viscosity, withXsph, withRepulsion, false>(coupling);
+RatesFunction ratesFor(bool withShifting, WallCoupling coupling, PairLoop pairLoop) {
+    return withShifting ? ratesFor<Viscosity, withXsph, withRepulsion, true>(coupling, pairLoop)
+                        : ratesFor<Viscosity, withXsph, withRepulsion, false>(coupling, pairLoop);
 }
 
 template <class Viscosity> RatesFunction ratesFor(const FluidOptions& f, WallCoupling coupling) {
     if (f.repulsion)
-        return f.xsph ? ratesFor<Viscosity, true, true>(f.shifting, coupling)
-                      : ratesFor<Viscosity, false, true>(f.shifting, coupling);
-    return f.xsph ? ratesFor<Viscosity, true, false>(f.shifting, coupling)
-                  : ratesFor<Viscosity, false, false>(f.shifting, coupling);
+        return f.xsph ? ratesFor<Viscosity, true, true>(f.shifting, coupling, f.pairLoop)
+                      : ratesFor<Viscosity, false, true>(f.shifting, coupling, f.pairLoop);
+    return f.xsph ? ratesFor<Viscosity, true, false>(f.shifting, coupling, f.pairLoop)
+                  : ratesFor<Viscosity, false, false>(f.shifting, coupling, f.pairLoop);
 }
 
 } // namespace
 
 RatesFunction selectRatesFunction(const SolverSettings& s) {
-    const FluidOptions fluid{s.eps != 0.0, s.wallRepulsion != 0.0, s.shifting != 0.0};
+    const FluidOptions fluid{s.eps != 0.0, s.wallRepulsion != 0.0, s.shifting != 0.0, s.pairLoop};
     const bool dynamic = hasContinuity(s.boundary);
     const WallCoupling coupling =
         dynamic ? (s.boundaryDensityFloor ? WallCoupling::DynamicFloored : WallCoupling::Dynamic)

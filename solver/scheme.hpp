@@ -2,13 +2,21 @@
 #pragma once
 
 #include "neighbors/cell_grid.hpp"
+#include "neighbors/half_list.hpp"
 #include "solver/kernel.hpp"
 #include "solver/pair.hpp"
 #include "solver/settings.hpp"
 
 namespace sph {
 
-using RatesFunction = void (*)(ParticleSet&, const neighbors::CellGrid&, const CubicSplineKernel&,
+// The neighbours as the rates pass finds them: the grid (gather) or the half list (symmetric), both
+// built for the current positions.
+struct NeighborSearch {
+    const neighbors::CellGrid& grid;
+    const neighbors::HalfNeighborList& half;
+};
+
+using RatesFunction = void (*)(ParticleSet&, const NeighborSearch&, const CubicSplineKernel&,
                                const RateParams&);
 
 // Picks the rates pass for the viscosity model (and whether its coefficient differs at walls) and the
@@ -17,6 +25,7 @@ using RatesFunction = void (*)(ParticleSet&, const neighbors::CellGrid&, const C
 // the dynamic boundary, nothing with the extrapolated wall pressure (its own pass, run before the rates, sets
 // their pressure). With the dynamic boundary's density floor (a wall never pulls) the fluid's pair
 // pressure term against a wall or body particle is kept >= 0 as well.
+// settings.pairLoop picks the symmetric pass (each pair once) or the gather pass.
 RatesFunction selectRatesFunction(const SolverSettings& s);
 
 } // namespace sph

@@ -28,6 +28,11 @@ inline bool hasContinuity(BoundaryModel b) {
     return b != BoundaryModel::PressureExtrapolation;
 }
 
+// How the rates pass visits the pairs: each pair once, writing both particles (the default), or every
+// particle gathering over all its neighbours (each pair twice; kept as the reference and for the
+// benchmark's A/B). Both give the same rates up to the order of the sums.
+enum class PairLoop { Symmetric, Gather };
+
 struct SolverSettings {
     TaitEos eos;        // rho0 [kg/m^3], c0 [m/s], gamma [-]
     Real dx = 0.01;     // initial particle spacing [m]
@@ -52,6 +57,7 @@ struct SolverSettings {
     // (solver/particle_shifting.hpp): the coefficient A [-]; 0 = off (its sums are left out of the pass).
     Real shifting = 0.0;
     neighbors::Box domain{Vec::Zero(), Vec::Ones()}; // box of the neighbour grid [m]
+    PairLoop pairLoop = PairLoop::Symmetric;
 
     Real h() const { return hOverDx * dx; }
 };

@@ -44,6 +44,8 @@ void Simulation::rebuildGrid(bool carryStepStart) {
     const PhaseTimer timer(profile_.grid);
     grid_.build(ps_.r, kernel_.radius() + skin_, settings_.domain);
     ps_.reorder(grid_.permutation(), carryStepStart);
+    // The list's pairs reach the padded support, so it stays valid as long as the grid does.
+    if (settings_.pairLoop == PairLoop::Symmetric) halfList_.build(ps_.r, grid_, kernel_.radius() + skin_);
     rAtBuild_ = ps_.r;
     ++gridBuilds_;
 }
@@ -79,7 +81,7 @@ void Simulation::evaluateRates(Real t) {
                                         bodyAcceleration);
     }
     const PhaseTimer timer(profile_.rates);
-    rates_(ps_, grid_, kernel_, params_);
+    rates_(ps_, NeighborSearch{grid_, halfList_}, kernel_, params_);
     ++profile_.rateEvaluations;
 }
 

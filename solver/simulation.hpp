@@ -2,6 +2,7 @@
 #pragma once
 
 #include "neighbors/cell_grid.hpp"
+#include "neighbors/half_list.hpp"
 #include "solver/boundary_motion.hpp"
 #include "solver/kernel.hpp"
 #include "solver/particles.hpp"
@@ -69,7 +70,8 @@ class Simulation {
     RatesFunction rates_;
     RateParams params_;
     neighbors::CellGrid grid_;
-    std::vector<Vec> rAtBuild_; // positions when the grid was built, in the grid's order
+    neighbors::HalfNeighborList halfList_; // each pair once, built with the grid (symmetric pass only)
+    std::vector<Vec> rAtBuild_;            // positions when the grid was built, in the grid's order
     Real skin_;
     Real time_ = 0.0;
     Real dt_ = 0.0;

@@ -10,16 +10,23 @@ namespace sph {
 // dv_a/dt += D [(r0/r)^12 - (r0/r)^4] r_ab / r^2; zero beyond r0 and between fluid particles. r is held at
 // >= r0/4 so that the force stays finite. A safeguard for walls that hold suction: to pass between two
 // surface particles a fluid particle comes within dx/2 < r0 of both, so it must climb the force's barrier.
+// The pair's force acts on its fluid particle only: on a when b is a wall, on b (along r_ba) when a is.
 struct WallRepulsion {
-    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& acc) {
+    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& a,
+                           RateAccumulator& b) {
         const Real r0sq = in.prm.repulsionR0sq;
         const Real invR2 = 1.0 / (q.r2 > 0.0625 * r0sq ? q.r2 : 0.0625 * r0sq); // one division per pair
         const Real s = r0sq * invR2;                                            // (r0/r)^2
         const Real s2 = s * s;
         const Real inRange = q.r2 < r0sq ? 1.0 : 0.0; // no load under the condition: the loop vectorises
-        const Real f = inRange * in.ps.wall[q.b] * in.prm.repulsionD * (s2 * s2 * s2 - s2) * invR2;
-        acc.dvx += f * q.rx;
-        acc.dvy += f * q.ry;
+        const Real wa = in.ps.wall[q.a], wb = in.ps.wall[q.b];
+        const Real f = inRange * in.prm.repulsionD * (s2 * s2 * s2 - s2) * invR2;
+        const Real fa = wb * (1.0 - wa) * f;
+        const Real fb = wa * (1.0 - wb) * f;
+        a.dvx += fa * q.rx;
+        a.dvy += fa * q.ry;
+        b.dvx -= fb * q.rx;
+        b.dvy -= fb * q.ry;
     }
 };
 

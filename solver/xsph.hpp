@@ -7,11 +7,17 @@ namespace sph {
 
 // d r_a / dt = v_a + eps sum_b (m_b / rhobar_ab) v_ba W_ab   (paper eq. 12, Monaghan 1989);
 // this term accumulates the sum, the driver multiplies by eps and adds v_a.
+// b gets + m_a / rhobar_ab v_ab W_ab (v_ab = -v_ba).
 struct Xsph {
-    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& acc) {
-        const Real f = in.ps.m[q.b] * q.rhobarInv * q.W;
-        acc.xsphX -= f * q.vx;
-        acc.xsphY -= f * q.vy;
+    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& a,
+                           RateAccumulator& b) {
+        const Real f = q.rhobarInv * q.W;
+        const Real fa = in.ps.m[q.b] * f;
+        const Real fb = in.ps.m[q.a] * f;
+        a.xsphX -= fa * q.vx;
+        a.xsphY -= fa * q.vy;
+        b.xsphX += fb * q.vx;
+        b.xsphY += fb * q.vy;
     }
 };
 

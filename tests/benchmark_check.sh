@@ -31,4 +31,8 @@ END {
     exit bad
 }' "$csv"
 grep -q "speed-up" "$out/benchmark_table.txt" || { echo "no table"; exit 1; }
+# The levers' A/B: one gather and one symmetric row, and their ratio.
+[ "$(grep -c '^transom_fn2.5/gather,' "$out/levers.csv")" -eq 1 ] &&
+    [ "$(grep -c '^transom_fn2.5,' "$out/levers.csv")" -eq 1 ] || { echo "levers.csv lacks its A/B rows"; exit 1; }
+grep -q "speed-up of the step: [0-9]" "$out/levers.txt" || { echo "no lever ratio"; exit 1; }
 echo "benchmark quick mode: ok ($csv)"

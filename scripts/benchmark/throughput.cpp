@@ -74,9 +74,11 @@ cases::CaseSetup setupWithParticles(const cases::CaseInfo& info, double target, 
     return info.make(o);
 }
 
-// The CSV's case: the case's name, then each wall option given (transom_fn2.5/dynamic/floor-on/D=0).
-std::string rowLabel(const std::string& caseName, const cases::RunOverrides& walls) {
+// The CSV's case: the case's name, /gather for the gather pass, then each wall option given
+// (transom_fn2.5/dynamic/floor-on/D=0).
+std::string rowLabel(const std::string& caseName, const cases::RunOverrides& walls, PairLoop pairLoop) {
     std::string label = caseName;
+    if (pairLoop == PairLoop::Gather) label += "/gather";
     if (walls.boundary) label += "/" + toString(*walls.boundary);
     if (walls.boundaryFloor) label += *walls.boundaryFloor ? "/floor-on" : "/floor-off";
     if (walls.wallRepulsion) label += "/D=" + cases::shortNumber(*walls.wallRepulsion);
@@ -133,13 +135,22 @@ int main(int argc, char** argv) {
         ->transform(CLI::CheckedTransformer(onOff, CLI::ignore_case));
     app.add_option("--wall-repulsion", walls.wallRepulsion,
                    "Wall repulsion strength D [m^2/s^2], 0 = off [default: the case's]");
+    PairLoop pairLoop = PairLoop::Symmetric;
+    const std::map<std::string, PairLoop> pairLoops{{"symmetric", PairLoop::Symmetric},
+                                                    {"gather", PairLoop::Gather}};
+    app.add_option(
+           "--pair-loop", pairLoop,
+           "Rates pass: symmetric (each pair once, the solver's) or gather (each particle over all its "
+           "neighbours, for an A/B) [default symmetric]; the CSV's case gets /gather")
+        ->transform(CLI::CheckedTransformer(pairLoops, CLI::ignore_case));
     CLI11_PARSE(app, argc, argv);
 
     try {
         const double rssBefore = residentBytes();
         const cases::CaseInfo* info = cases::findCase(caseName);
         cases::CaseSetup setup = setupWithParticles(*info, particles, walls);
-        const std::string label = rowLabel(caseName, walls);
+        setup.settings.pairLoop = pairLoop;
+        const std::string label = rowLabel(caseName, walls, pairLoop);
         const int threads = omp_get_max_threads();
         const int n = setup.particles.size();
         const std::vector<io::OutputField> fields = setup.outputFields;

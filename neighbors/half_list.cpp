@@ -1,0 +1,94 @@
+// Building the half neighbour list chunk by chunk, and its bands of cell rows.
+#include "neighbors/half_list.hpp"
+
+#include <algorithm>
+
+namespace sph::neighbors {
+
+namespace {
+
+constexpr int kBlock = 8;
+
+// Writes the points b in [begin, end) within sqrt(r2) of point a to out, in order, and returns how many:
+// the distances of a block of kBlock candidates in a vectorised loop, then a branch-free compaction. out
+// has room for end - begin entries.
+int writeWithin(const double* xy, int a, int begin, int end, double r2, int* out) {
+    const double ax = xy[2 * a], ay = xy[2 * a + 1];
+    int keep[kBlock];
+    int count = 0;
+    for (int first = begin; first < end; first += kBlock) {
+        const int n = end - first < kBlock ? end - first : kBlock;
+        if (n == kBlock) {
+            const double* const block = xy + 2 * first;
+#pragma omp simd
+            for (int j = 0; j < kBlock; ++j) {
+                const double dx = ax - block[2 * j], dy = ay - block[2 * j + 1];
+                keep[j] = dx * dx + dy * dy < r2 ? 1 : 0;
+            }
+        } else {
+            for (int j = 0; j < n; ++j) {
+                const double dx = ax - xy[2 * (first + j)], dy = ay - xy[2 * (first + j) + 1];
+                keep[j] = dx * dx + dy * dy < r2 ? 1 : 0;
+            }
+        }
+        for (int j = 0; j < n; ++j) {
+            out[count] = first + j;
+            count += keep[j];
+        }
+    }
+    return count;
+}
+
+} // namespace
+
+void HalfNeighborList::build(const std::vector<Point>& x, const CellGrid& grid, double radius) {
+    points_ = static_cast<int>(x.size());
+    const int numChunks = (points_ + kChunk - 1) / kChunk;
+    chunks_.resize(numChunks);
+    const double r2 = radius * radius;
+    const double* const xy = x.empty() ? nullptr : x.data()->data(); // x0 y0 x1 y1 ...
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int c = 0; c < numChunks; ++c) {
+        Chunk& chunk = chunks_[c];
+        const int first = c * kChunk;
+        const int last = std::min(points_, first + kChunk);
+        chunk.start.resize(last - first + 1);
+        chunk.index.clear();
+        std::vector<int> scratch; // one point's candidates, compacted to its neighbours
+        for (int a = first; a < last; ++a) {
+            chunk.start[a - first] = static_cast<int>(chunk.index.size());
+            int begin[2], end[2];
+            const int ranges = grid.forwardRanges(a, begin, end);
+            int candidates = 0;
+            for (int k = 0; k < ranges; ++k) candidates += end[k] - begin[k];
+            if (static_cast<int>(scratch.size()) < candidates) scratch.resize(candidates);
+            int count = 0;
+            for (int k = 0; k < ranges; ++k)
+                count += writeWithin(xy, a, begin[k], end[k], r2, scratch.data() + count);
+            chunk.index.insert(chunk.index.end(), scratch.data(), scratch.data() + count);
+        }
+        const int used = static_cast<int>(chunk.index.size());
+        chunk.start[last - first] = used;
+    }
+    buildBands(grid);
+}
+
+long HalfNeighborList::pairs() const {
+    long n = 0;
+    for (const Chunk& c : chunks_) n += static_cast<long>(c.index.size());
+    return n;
+}
+
+// Whole cell rows, closed when a band holds a kTargetBands-th of the points: each band is at least one
+// row, so a band's pairs reach at most into the next band's first row.
+void HalfNeighborList::buildBands(const CellGrid& grid) {
+    bandStart_.assign(1, 0);
+    const long target = std::max<long>(1, (static_cast<long>(points_) + kTargetBands - 1) / kTargetBands);
+    for (int row = 1; row <= grid.numCellsY(); ++row) {
+        const int start = grid.rowStart(row);
+        if (start - bandStart_.back() >= target && start < points_) bandStart_.push_back(start);
+    }
+    bandStart_.push_back(points_);
+}
+
+} // namespace sph::neighbors

@@ -1,0 +1,132 @@
+// The rates pass that visits each pair of neighbours once and writes both particles (action-reaction).
+#pragma once
+
+#include "neighbors/half_list.hpp"
+#include "solver/rates.hpp"
+
+namespace sph {
+
+// The pair's contributions to the kLanes neighbours b of one block, scattered after the block.
+template <bool withShifting> struct SourceSums {
+    Real drho[kLanes], dvx[kLanes], dvy[kLanes], xsphX[kLanes], xsphY[kLanes], muMax[kLanes];
+    Real gradCx[kLanes], gradCy[kLanes], divR[kLanes];
+};
+
+// Particle a's pairs with its neighbours b > a of the half list, kLanes at a time: the terms give both
+// sides of each pair in one evaluation; a's side goes to its lane sums, b's is added to b's rates right
+// after the block (the lanes of one block hold distinct b, so the additions are independent).
+template <class Kernel, class Terms>
+void visitPairsOf(const RateInputs& in, ParticleSet& ps, const PairSources& src, const Kernel& kernel,
+                  const neighbors::HalfNeighborList& list, int a) {
+    constexpr bool withShifting = Terms::template contains<ShiftingSums>;
+    const int count = list.count(a);
+    if (count == 0) return;
+    const int* const nb = list.begin(a);
+    const Destination d{a, src.r[2 * a], src.r[2 * a + 1], src.v[2 * a], src.v[2 * a + 1], src.rho[a]};
+    const Real outside2 = 16.0 * src.support2;
+    LaneSums<withShifting> sums;
+    SourceSums<withShifting> out;
+    int idx[kLanes];
+    Real pad[kLanes];
+    for (int first = 0; first < count; first += kLanes) {
+        const int n = count - first < kLanes ? count - first : kLanes;
+        for (int j = 0; j < kLanes; ++j) {
+            idx[j] = j < n ? nb[first + j] : a;
+            pad[j] = j < n ? 0.0 : outside2;
+        }
+#pragma omp simd
+        for (int j = 0; j < kLanes; ++j) {
+            const PairContext q = pairOf(src, kernel, d, idx[j], pad[j]);
+            RateAccumulator ca, cb;
+            Terms::accumulate(in, q, ca, cb);
+            sums.add(j, ca);
+            out.drho[j] = cb.drho;
+            out.dvx[j] = cb.dvx;
+            out.dvy[j] = cb.dvy;
+            out.xsphX[j] = cb.xsphX;
+            out.xsphY[j] = cb.xsphY;
+            out.muMax[j] = cb.muMax;
+            if constexpr (withShifting) {
+                out.gradCx[j] = cb.gradCx;
+                out.gradCy[j] = cb.gradCy;
+                out.divR[j] = cb.divR;
+            }
+        }
+        for (int j = 0; j < n; ++j) {
+            const int b = idx[j];
+            ps.drhodt[b] += out.drho[j];
+            ps.dvdt[b] += Vec(out.dvx[j], out.dvy[j]);
+            ps.drdt[b] += Vec(out.xsphX[j], out.xsphY[j]);
+            ps.muMax[b] = out.muMax[j] > ps.muMax[b] ? out.muMax[j] : ps.muMax[b];
+            if constexpr (withShifting) {
+                ps.gradC[b] += Vec(out.gradCx[j], out.gradCy[j]);
+                ps.divR[b] += out.divR[j];
+            }
+        }
+    }
+    const RateAccumulator t = sums.total();
+    ps.drhodt[a] += t.drho;
+    ps.dvdt[a] += Vec(t.dvx, t.dvy);
+    ps.drdt[a] += Vec(t.xsphX, t.xsphY);
+    ps.muMax[a] = t.muMax > ps.muMax[a] ? t.muMax : ps.muMax[a];
+    if constexpr (withShifting) {
+        ps.gradC[a] += Vec(t.gradCx, t.gradCy);
+        ps.divR[a] += t.divR;
+    }
+}
+
+// The rates of computeRates (rates.hpp), each pair evaluated once. The list's pairs reach up to its build
+// radius (the kernel's support plus the grid's skin); those beyond the support add exactly zero. The
+// pairs are visited band by band of the list, the even bands in parallel and then the odd ones (a band's
+// pairs reach at most into the next band), each band by one thread in index order: no two threads write
+// one particle, and every sum's order is fixed by the particles alone, so the result is bitwise the same
+// at any number of threads. Every pair takes the fluid's terms on both sides; a wall or body particle
+// keeps only its density rate, and only when BoundaryTerms has continuity.
+template <class Kernel, class FluidTerms, class BoundaryTerms>
+void computeRatesSymmetric(ParticleSet& ps, const neighbors::HalfNeighborList& list, const Kernel& kernel,
+                           const RateParams& prm) {
+    static_assert(FluidTerms::template contains<Continuity>, "the fluid's terms include continuity");
+    static_assert(BoundaryTerms::empty || std::is_same_v<BoundaryTerms, TermList<Continuity>>,
+                  "boundary particles take continuity or nothing, both contained in the fluid's terms");
+    constexpr bool withShifting = FluidTerms::template contains<ShiftingSums>;
+    const int n = ps.size();
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) {
+        ps.wall[a] = ps.isFluid(a) ? 0.0 : 1.0;
+        ps.drhodt[a] = 0.0;
+        ps.dvdt[a] = Vec::Zero();
+        ps.drdt[a] = Vec::Zero(); // the XSPH sum, until the end
+        ps.muMax[a] = 0.0;
+        if constexpr (withShifting) {
+            ps.gradC[a] = Vec::Zero();
+            ps.divR[a] = 0.0;
+        }
+    }
+    const RateInputs in{ps, prm};
+    const PairSources src = PairSources::of(ps, prm, kernel);
+    const int bands = list.numBands();
+    for (int colour = 0; colour < 2; ++colour) {
+#pragma omp parallel for schedule(dynamic, 1)
+        for (int k = colour; k < bands; k += 2)
+            for (int a = list.bandBegin(k); a < list.bandEnd(k); ++a)
+                visitPairsOf<Kernel, FluidTerms>(in, ps, src, kernel, list, a);
+    }
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) {
+        if (ps.isFluid(a)) {
+            ps.dvdt[a] += prm.gravity;
+            ps.drdt[a] = ps.v[a] + prm.eps * ps.drdt[a];
+        } else {
+            if constexpr (BoundaryTerms::empty) ps.drhodt[a] = 0.0;
+            ps.dvdt[a] = Vec::Zero();
+            ps.drdt[a] = ps.v[a];
+            ps.muMax[a] = 0.0;
+            if constexpr (withShifting) {
+                ps.gradC[a] = Vec::Zero();
+                ps.divR[a] = 0.0;
+            }
+        }
+    }
+}
+
+} // namespace sph

@@ -1,0 +1,89 @@
+// Unit test of the symmetric rates pass (each pair once) against the gather pass (each particle over
+// all its neighbours), on a disordered flow with walls, for every set of terms the scheme can choose.
+#include "cases/registry.hpp"
+#include "solver/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace sph;
+
+namespace {
+
+// A dam break after 150 steps (the column collapsing: disordered, against the walls).
+ParticleSet disorderedState(const cases::CaseSetup& setup) {
+    Simulation sim(setup.particles, setup.settings, setup.motion);
+    for (int k = 0; k < 150; ++k) sim.step();
+    return sim.particles();
+}
+
+// The largest |x - y| over a field, relative to the field's largest |x|.
+template <class F> double relativeDifference(int n, F&& pair) {
+    double diff = 0.0, scale = 0.0;
+    for (int a = 0; a < n; ++a) {
+        const auto [x, y] = pair(a);
+        diff = std::max(diff, std::abs(x - y));
+        scale = std::max(scale, std::abs(x));
+    }
+    return scale > 0.0 ? diff / scale : diff;
+}
+
+void expectSymmetricEqualsGather(cases::RunOverrides o) {
+    o.resolution = 14;
+    const cases::CaseSetup setup = cases::findCase("dam_break")->make(o);
+    const ParticleSet state = disorderedState(setup);
+    SolverSettings gatherSettings = setup.settings;
+    gatherSettings.pairLoop = PairLoop::Gather;
+    SolverSettings symmetricSettings = setup.settings;
+    symmetricSettings.pairLoop = PairLoop::Symmetric;
+    Simulation gather(state, gatherSettings, setup.motion);
+    Simulation symmetric(state, symmetricSettings, setup.motion);
+    gather.evaluateRates(0.1);
+    symmetric.evaluateRates(0.1);
+    const ParticleSet& g = gather.particles();
+    const ParticleSet& s = symmetric.particles();
+    ASSERT_EQ(g.id, s.id);
+    const int n = g.size();
+    // Only the order of the sums differs: round-off, about 1e-16 per term (tolerance: 1e-12).
+    const double tol = 1e-12;
+    EXPECT_LT(relativeDifference(n, [&](int a) { return std::pair(g.drhodt[a], s.drhodt[a]); }), tol);
+    EXPECT_LT(relativeDifference(n, [&](int a) { return std::pair(g.dvdt[a].x(), s.dvdt[a].x()); }), tol);
+    EXPECT_LT(relativeDifference(n, [&](int a) { return std::pair(g.dvdt[a].y(), s.dvdt[a].y()); }), tol);
+    EXPECT_LT(relativeDifference(n, [&](int a) { return std::pair(g.drdt[a].x(), s.drdt[a].x()); }), tol);
+    EXPECT_LT(relativeDifference(n, [&](int a) { return std::pair(g.drdt[a].y(), s.drdt[a].y()); }), tol);
+    EXPECT_LT(relativeDifference(n, [&](int a) { return std::pair(g.muMax[a], s.muMax[a]); }), tol);
+    if (o.shifting && *o.shifting > 0.0) {
+        EXPECT_LT(relativeDifference(n, [&](int a) { return std::pair(g.gradC[a].x(), s.gradC[a].x()); }),
+                  tol);
+        EXPECT_LT(relativeDifference(n, [&](int a) { return std::pair(g.divR[a], s.divR[a]); }), tol);
+    }
+    // The state is not trivial: the rates are far from zero.
+    double maxAcc = 0.0;
+    for (int a = 0; a < n; ++a) maxAcc = std::max(maxAcc, (g.dvdt[a] - gatherSettings.gravity).norm());
+    EXPECT_GT(maxAcc, 1.0);
+}
+
+} // namespace
+
+TEST(SymmetricRates, EqualGatherWithTheDynamicBoundary) {
+    expectSymmetricEqualsGather({});
+}
+
+TEST(SymmetricRates, EqualGatherWithSuctionWallsRepulsionAndScaledViscosity) {
+    cases::RunOverrides o;
+    o.boundary = BoundaryModel::PressureExtrapolation;
+    o.boundaryFloor = false;
+    o.wallRepulsion = 1.0;
+    o.boundaryViscosity = 0.5;
+    expectSymmetricEqualsGather(o);
+}
+
+TEST(SymmetricRates, EqualGatherWithFlooredWallsShiftingAndNoXsph) {
+    cases::RunOverrides o;
+    o.boundary = BoundaryModel::Combined;
+    o.shifting = 0.08;
+    o.eps = 0.0;
+    expectSymmetricEqualsGather(o);
+}
