@@ -10,8 +10,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # -fno-math-errno: sqrt without errno (errno is never read); -fno-trapping-math: floating-point operations
 # do not trap (no FP exceptions are enabled), so GCC may evaluate both sides of a select and if-convert
-# the pair loops. Without it GCC 12 vectorises none of the term loops ("control flow in loop"). Neither
-# changes a result: no reassociation, no contraction beyond the default.
+# the pair loops. Without it GCC 12 vectorises none of the term loops ("control flow in loop"). Unlike
+# -ffast-math, neither allows reassociation.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno -fno-trapping-math")
 
 option(SPH_BUILD_TESTS "Build the CTest suite" ON)

@@ -22,11 +22,12 @@ expect_error "resolution" --case dam_break --resolution -4
 expect_error "resolution" --case dam_break --resolution abc
 expect_error "cfl" --case dam_break --cfl 0
 expect_error "c0" --case dam_break --c0 5 --c0-factor 10
-expect_error "boundary" --case dam_break --boundary mirrored
+expect_error "--boundary: must be one of combined, dynamic, extrapolated, got .mirrored." --case dam_break --boundary mirrored
 expect_error "boundary-viscosity" --case dam_break --boundary-viscosity -1
 expect_error "wall-repulsion" --case dam_break --wall-repulsion -1
 expect_error "shifting" --case dam_break --shifting -0.1
-expect_error "boundary-floor" --case dam_break --boundary-floor maybe
+expect_error "--boundary-floor: must be one of off, on, got .maybe." --case dam_break --boundary-floor maybe
+expect_error "--viscosity: must be one of artificial, none, got .laminar." --case dam_break --viscosity laminar
 expect_error "no case" --end-time 1
 expect_error "not writable\|cannot create" --case dam_break --output /proc/sph_omp_out
 printf 'case = "dam_break"\nresolutoin = 3\n' > "$tmp/bad.toml"

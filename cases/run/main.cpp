@@ -1,5 +1,6 @@
 // sph_omp command line: pick a case, override its parameters, run it.
 #include "cases/registry.hpp"
+#include "cases/run/choice.hpp"
 #include "cases/run/closest_name.hpp"
 #include "cases/run/run_case.hpp"
 
@@ -101,21 +102,21 @@ int main(int argc, char** argv) {
         {"artificial", sph::ViscosityModel::Artificial}, {"none", sph::ViscosityModel::None}};
     app.add_option("--viscosity", o.viscosity,
                    "Viscosity model: artificial (Monaghan) or none; default artificial")
-        ->transform(CLI::CheckedTransformer(viscosityNames, CLI::ignore_case));
+        ->transform(sph::cases::choiceOf(viscosityNames));
     const std::map<std::string, sph::BoundaryModel> boundaryNames = sph::boundaryModelsByName();
     app.add_option(
            "--boundary", o.boundary,
            "Wall/body pressure: dynamic (the paper's dynamic boundary particles: density by "
            "continuity), extrapolated (from the fluid, Adami et al. 2012) or combined (dynamic, raised "
            "to the extrapolated pressure where that is higher); default: the case's")
-        ->transform(CLI::CheckedTransformer(boundaryNames, CLI::ignore_case));
+        ->transform(sph::cases::choiceOf(boundaryNames));
     const std::map<std::string, bool> onOff = sph::onOffByName();
     app.add_option(
            "--boundary-floor", o.boundaryFloor,
            "on: a wall never pulls: a wall/body particle's pressure >= 0 (its density >= rho0) and the "
            "fluid's pair pressure term against it >= 0, not even fluid in tension; off: a wall holds "
            "suction; default: the case's")
-        ->transform(CLI::CheckedTransformer(onOff, CLI::ignore_case));
+        ->transform(sph::cases::choiceOf(onOff));
     app.add_option("--density-band", o.densityBand,
                    "Health monitor: stop when a fluid density leaves rho0 (1 +- band) [-]; default 0.3");
     app.add_option("--filter-interval", o.filterInterval,
