@@ -16,8 +16,10 @@ mkdir -p "$out"
 "$exe" --case transom_fn2.5 --resolution 2 --end-time 4 --output-interval 1 --output "$out/run" > "$out/run.log" 2>&1 ||
     { echo "render_check: the transom run failed:"; tail -3 "$out/run.log"; exit 1; }
 lambda0=$(awk 'BEGIN { print 2 * 3.14159265358979 * 2.5 * 2.5 }')
+# TERM=dumb: VTK's logger (loguru) colours its lines whenever TERM names a colour terminal, even into a
+# file, which left ESC[0m lines in the test's log.
 render() {
-    PYTHONPATH="$modules" xvfb-run -a -s "-screen 0 1600x900x24" \
+    PYTHONPATH="$modules" TERM=dumb xvfb-run -a -s "-screen 0 1600x900x24" \
         pvbatch "$src/scripts/render_transom.py" "$out/run/transom_fn2.5.pvd" "$out/stern.png" 1 "$lambda0" 0.5 \
         > "$out/render.log" 2>&1
 }
@@ -31,6 +33,7 @@ if ! render; then
     render || { echo "render_check: pvbatch failed:"; tail -5 "$out/render.log"; exit 1; }
 fi
 grep "render_transom:" "$out/render.log"
+if grep -q $'\e' "$out/render.log"; then echo "render_check: ANSI escapes in pvbatch's log"; exit 1; fi
 [ -f "$out/stern.png" ] || { echo "render_check: no PNG written"; exit 1; }
 size=$(stat -c %s "$out/stern.png")
 # A blank 1600x700 frame compresses to a few kB; the particles make it far larger.
