@@ -42,8 +42,12 @@ OutputLock::OutputLock(const std::filesystem::path& dir) {
     }
     const std::string pid = std::to_string(::getpid()) + "\n";
     if (::ftruncate(fd_, 0) != 0 ||
-        ::pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size()))
-        throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
+        ::pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+        const int err = errno;
+        ::close(fd_); // the constructor throws: no destructor will release it
+        fd_ = -1;
+        throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(err));
+    }
 }
 
 OutputLock::~OutputLock() {
