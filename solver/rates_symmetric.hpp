@@ -10,7 +10,49 @@ namespace sph {
 template <bool withShifting> struct SourceSums {
     Real drho[kLanes], dvx[kLanes], dvy[kLanes], xsphX[kLanes], xsphY[kLanes], muMax[kLanes];
     Real gradCx[kLanes], gradCy[kLanes], divR[kLanes];
+
+    // Lane j's contribution (inside the vectorised loop), and read back (after it).
+    void set(int j, const RateAccumulator& c) {
+        drho[j] = c.drho;
+        dvx[j] = c.dvx;
+        dvy[j] = c.dvy;
+        xsphX[j] = c.xsphX;
+        xsphY[j] = c.xsphY;
+        muMax[j] = c.muMax;
+        if constexpr (withShifting) {
+            gradCx[j] = c.gradCx;
+            gradCy[j] = c.gradCy;
+            divR[j] = c.divR;
+        }
+    }
+    RateAccumulator at(int j) const {
+        RateAccumulator c;
+        c.drho = drho[j];
+        c.dvx = dvx[j];
+        c.dvy = dvy[j];
+        c.xsphX = xsphX[j];
+        c.xsphY = xsphY[j];
+        c.muMax = muMax[j];
+        if constexpr (withShifting) {
+            c.gradCx = gradCx[j];
+            c.gradCy = gradCy[j];
+            c.divR = divR[j];
+        }
+        return c;
+    }
 };
+
+// Adds c to particle a's rates (the XSPH sum into drdt until the pass's end; muMax the larger).
+template <bool withShifting> void addToRates(ParticleSet& ps, int a, const RateAccumulator& c) {
+    ps.drhodt[a] += c.drho;
+    ps.dvdt[a] += Vec(c.dvx, c.dvy);
+    ps.drdt[a] += Vec(c.xsphX, c.xsphY);
+    ps.muMax[a] = c.muMax > ps.muMax[a] ? c.muMax : ps.muMax[a];
+    if constexpr (withShifting) {
+        ps.gradC[a] += Vec(c.gradCx, c.gradCy);
+        ps.divR[a] += c.divR;
+    }
+}
 
 // Particle a's pairs with its neighbours b > a of the half list, kLanes at a time: the terms give both
 // sides of each pair in one evaluation; a's side goes to its lane sums, b's is added to b's rates right
@@ -40,39 +82,11 @@ void visitPairsOf(const RateInputs& in, ParticleSet& ps, const PairSources& src,
             RateAccumulator ca, cb;
             Terms::accumulate(in, q, ca, cb);
             sums.add(j, ca);
-            out.drho[j] = cb.drho;
-            out.dvx[j] = cb.dvx;
-            out.dvy[j] = cb.dvy;
-            out.xsphX[j] = cb.xsphX;
-            out.xsphY[j] = cb.xsphY;
-            out.muMax[j] = cb.muMax;
-            if constexpr (withShifting) {
-                out.gradCx[j] = cb.gradCx;
-                out.gradCy[j] = cb.gradCy;
-                out.divR[j] = cb.divR;
-            }
+            out.set(j, cb);
         }
-        for (int j = 0; j < n; ++j) {
-            const int b = idx[j];
-            ps.drhodt[b] += out.drho[j];
-            ps.dvdt[b] += Vec(out.dvx[j], out.dvy[j]);
-            ps.drdt[b] += Vec(out.xsphX[j], out.xsphY[j]);
-            ps.muMax[b] = out.muMax[j] > ps.muMax[b] ? out.muMax[j] : ps.muMax[b];
-            if constexpr (withShifting) {
-                ps.gradC[b] += Vec(out.gradCx[j], out.gradCy[j]);
-                ps.divR[b] += out.divR[j];
-            }
-        }
+        for (int j = 0; j < n; ++j) addToRates<withShifting>(ps, idx[j], out.at(j));
     }
-    const RateAccumulator t = sums.total();
-    ps.drhodt[a] += t.drho;
-    ps.dvdt[a] += Vec(t.dvx, t.dvy);
-    ps.drdt[a] += Vec(t.xsphX, t.xsphY);
-    ps.muMax[a] = t.muMax > ps.muMax[a] ? t.muMax : ps.muMax[a];
-    if constexpr (withShifting) {
-        ps.gradC[a] += Vec(t.gradCx, t.gradCy);
-        ps.divR[a] += t.divR;
-    }
+    addToRates<withShifting>(ps, a, sums.total());
 }
 
 // The rates of computeRates (rates.hpp), each pair evaluated once. The list's pairs reach up to its build
