@@ -57,6 +57,7 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     s.densityBand = checkedOption(o.densityBand, "--density-band", 1e-4, 10.0, s.densityBand);
     s.wallRepulsion = checkedOption(o.wallRepulsion, "--wall-repulsion", 0.0, 1e6, s.wallRepulsion);
     s.shifting = checkedOption(o.shifting, "--shifting", 0.0, 1.0, s.shifting);
+    if (o.shiftingSurface) s.shiftNearSurface = *o.shiftingSurface;
     if (o.filterInterval) {
         if (*o.filterInterval < 0) throw std::invalid_argument("--filter-interval must be >= 0 steps");
         s.filterInterval = *o.filterInterval;

@@ -40,11 +40,13 @@ struct RunOverrides {
     std::optional<double> densityBand;   // health monitor: allowed |rho/rho0 - 1| [-]
     std::optional<double> wallRepulsion; // Monaghan's wall repulsion strength D [m^2/s^2], 0 = off
     std::optional<double> shifting;      // particle shifting coefficient A [-], 0 = off
-    bool paperResolution = false;        // --resolution paper (cases that have one)
-    std::optional<double> froude;        // transom: Fn_T [-]
-    std::optional<double> draft;         // transom: T [m]
-    std::optional<double> ramp;          // transom: speed ramp [T / U]
-    std::optional<double> window;        // transom: travel during the averaging window [lambda0]
+    // what shifting does within the kernel support of the free surface
+    std::optional<ShiftNearSurface> shiftingSurface;
+    bool paperResolution = false; // --resolution paper (cases that have one)
+    std::optional<double> froude; // transom: Fn_T [-]
+    std::optional<double> draft;  // transom: T [m]
+    std::optional<double> ramp;   // transom: speed ramp [T / U]
+    std::optional<double> window; // transom: travel during the averaging window [lambda0]
 };
 
 // Something a case records while it runs (front position, wave cuts, ...), in CSV in the output folder.

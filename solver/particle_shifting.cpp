@@ -10,28 +10,51 @@ bool onFreeSurface(const ParticleSet& ps, int b) {
     return ps.isFluid(b) && ps.divR[b] < kFreeSurfaceDivR;
 }
 
-// True if a free-surface fluid particle lies within `radius` of particle a.
-bool nearFreeSurface(const ParticleSet& ps, const neighbors::CellGrid& grid, Real radius2, int a) {
+// The free surface within `radius` of particle a: whether there is any, and the kernel-like weighted
+// sum of -grad C over its particles (the outward normal, not normalised).
+struct SurfaceNearby {
+    bool found = false;
+    Vec normal = Vec::Zero();
+};
+
+SurfaceNearby surfaceNear(const ParticleSet& ps, const neighbors::CellGrid& grid, Real radius2, int a) {
+    SurfaceNearby s;
     int begin[3], end[3];
     const int ranges = grid.neighborRanges(grid.cellOf(a), begin, end);
     for (int range = 0; range < ranges; ++range)
-        for (int b = begin[range]; b < end[range]; ++b)
-            if (onFreeSurface(ps, b) && (ps.r[a] - ps.r[b]).squaredNorm() < radius2) return true;
-    return false;
+        for (int b = begin[range]; b < end[range]; ++b) {
+            if (!onFreeSurface(ps, b)) continue;
+            const Real q2 = (ps.r[a] - ps.r[b]).squaredNorm() / radius2;
+            if (q2 >= 1.0) continue;
+            s.found = true;
+            s.normal -= (1.0 - q2) * (1.0 - q2) * ps.gradC[b];
+        }
+    return s;
 }
 
 } // namespace
 
-void shiftParticles(ParticleSet& ps, const neighbors::CellGrid& grid, Real radius, Real A, Real h) {
+void shiftParticles(ParticleSet& ps, const neighbors::CellGrid& grid, Real radius, Real A, Real h,
+                    ShiftNearSurface nearSurface) {
     const int n = ps.size();
     const Real maxStep = kShiftingMaxStepOverH * h;
+    const bool tangential = nearSurface == ShiftNearSurface::Tangential;
     std::vector<Vec> delta(n, Vec::Zero()); // all shifts from the same positions, then applied
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a) {
-        if (!ps.isFluid(a) || onFreeSurface(ps, a) || nearFreeSurface(ps, grid, radius * radius, a)) continue;
-        delta[a] = -A * h * h * ps.gradC[a];
-        const Real length = delta[a].norm();
-        if (length > maxStep) delta[a] *= maxStep / length;
+        if (!ps.isFluid(a) || (tangential && ps.divR[a] < kSplashDivR)) continue;
+        if (!tangential && onFreeSurface(ps, a)) continue;
+        Vec shift = -A * h * h * ps.gradC[a];
+        const SurfaceNearby surface = surfaceNear(ps, grid, radius * radius, a);
+        if (surface.found) {
+            const Real length = surface.normal.norm();
+            if (!tangential || length == 0.0) continue;
+            const Vec normal = surface.normal / length;
+            shift -= shift.dot(normal) * normal;
+        }
+        const Real length = shift.norm();
+        if (length > maxStep) shift *= maxStep / length;
+        delta[a] = shift;
     }
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a) ps.r[a] += delta[a];

@@ -3,6 +3,7 @@
 
 #include "neighbors/cell_grid.hpp"
 #include "solver/pair.hpp"
+#include "solver/settings.hpp"
 
 namespace sph {
 
@@ -10,6 +11,9 @@ namespace sph {
 // a 2D lattice, about 1.3 on a flat surface; Lee et al. 2008). Neither it nor any fluid particle within
 // the kernel support of it is shifted.
 constexpr Real kFreeSurfaceDivR = 1.5;
+// A fluid particle whose divergence of position is below this is a splash or a thin sheet (lambda < 0.4
+// of Sun et al. 2017, with div r about 2 lambda): never shifted.
+constexpr Real kSplashDivR = 0.8;
 // The largest shift of one step / h: a safeguard where the concentration gradient is large.
 constexpr Real kShiftingMaxStepOverH = 0.05;
 
@@ -36,9 +40,14 @@ struct ShiftingSums {
 // delta r_a = -A h^2 grad C_a, at most kShiftingMaxStepOverH h long, for every fluid particle with no
 // free-surface fluid particle (itself included) within the support `radius` (Lind et al. 2012,
 // J. Comput. Phys. 231, away from the surface; the coefficient in the form of Sun et al. 2017's
-// delta+-SPH, Comput. Phys. Commun. 215: A = CFL Ma (2h)^2 / h^2, 0.08 for CFL 0.2 and Ma 0.1). Uses the
-// gradC and divR of the latest rates pass and a grid valid for the current positions; velocities and
-// densities are left as they are.
-void shiftParticles(ParticleSet& ps, const neighbors::CellGrid& grid, Real radius, Real A, Real h);
+// delta+-SPH, Comput. Phys. Commun. 215: A = CFL Ma (2h)^2 / h^2, 0.08 for CFL 0.2 and Ma 0.1).
+// Near the surface (a free-surface particle within `radius`, itself included) `nearSurface` says what
+// happens: Dropped leaves the particle where it is; Tangential (delta+-SPH's surface treatment, Sun et
+// al. 2017) keeps the part of the shift along the surface, (I - n n) delta r, with n the outward normal
+// of the surface there (the kernel-weighted mean of -grad C over the free-surface particles within
+// `radius`), and leaves splashes (div r < kSplashDivR) alone. Uses the gradC and divR of the latest
+// rates pass and a grid valid for the current positions; velocities and densities are left as they are.
+void shiftParticles(ParticleSet& ps, const neighbors::CellGrid& grid, Real radius, Real A, Real h,
+                    ShiftNearSurface nearSurface);
 
 } // namespace sph

@@ -143,6 +143,17 @@ std::map<std::string, BoundaryModel> boundaryModelsByName() {
     return names;
 }
 
+std::string toString(ShiftNearSurface s) {
+    return s == ShiftNearSurface::Tangential ? "tangential" : "dropped";
+}
+
+std::map<std::string, ShiftNearSurface> shiftNearSurfaceByName() {
+    std::map<std::string, ShiftNearSurface> names;
+    for (ShiftNearSurface s : {ShiftNearSurface::Dropped, ShiftNearSurface::Tangential})
+        names[toString(s)] = s;
+    return names;
+}
+
 std::map<std::string, bool> onOffByName() {
     return {{"on", true}, {"off", false}};
 }

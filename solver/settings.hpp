@@ -33,6 +33,12 @@ inline bool hasContinuity(BoundaryModel b) {
 // benchmark's A/B). Both give the same rates up to the order of the sums.
 enum class PairLoop { Symmetric, Gather };
 
+// What particle shifting does within the kernel support of the free surface (solver/particle_shifting.hpp).
+enum class ShiftNearSurface {
+    Dropped,    // no shift there (Lind et al. 2012)
+    Tangential, // the shift's part along the surface (delta+-SPH, Sun et al. 2017)
+};
+
 struct SolverSettings {
     TaitEos eos;        // rho0 [kg/m^3], c0 [m/s], gamma [-]
     Real dx = 0.01;     // initial particle spacing [m]
@@ -56,6 +62,7 @@ struct SolverSettings {
     // Particle shifting after each step, delta r = -A h^2 grad C away from the free surface
     // (solver/particle_shifting.hpp): the coefficient A [-]; 0 = off (its sums are left out of the pass).
     Real shifting = 0.0;
+    ShiftNearSurface shiftNearSurface = ShiftNearSurface::Dropped;
     neighbors::Box domain{Vec::Zero(), Vec::Ones()}; // box of the neighbour grid [m]
     PairLoop pairLoop = PairLoop::Symmetric;
 
@@ -66,6 +73,9 @@ std::string toString(ViscosityModel v);
 std::string toString(BoundaryModel b);
 // Every boundary model by its toString name, for the command lines.
 std::map<std::string, BoundaryModel> boundaryModelsByName();
+std::string toString(ShiftNearSurface s);
+// Every treatment of the shift near the surface by its toString name, for the command lines.
+std::map<std::string, ShiftNearSurface> shiftNearSurfaceByName();
 // The switches' names on the command lines: on, off.
 std::map<std::string, bool> onOffByName();
 

@@ -129,7 +129,8 @@ void Simulation::step() {
     if (settings_.shifting > 0.0) {
         ensureGrid();
         const PhaseTimer timer(profile_.integration);
-        shiftParticles(ps_, grid_, kernel_.radius(), settings_.shifting, kernel_.h());
+        shiftParticles(ps_, grid_, kernel_.radius(), settings_.shifting, kernel_.h(),
+                       settings_.shiftNearSurface);
     }
 
     time_ += dt;

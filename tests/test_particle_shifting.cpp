@@ -31,12 +31,12 @@ int centreId() {
 struct Shifted {
     ParticleSet before, after;
 };
-Shifted shifted(const ParticleSet& ps, Real A) {
+Shifted shifted(const ParticleSet& ps, Real A, ShiftNearSurface near = ShiftNearSurface::Dropped) {
     Simulation sim(ps, shiftingSettings(0.08));
     sim.evaluateRates(0.0);
     Shifted s{sim.particles(), sim.particles()};
     const CubicSplineKernel kernel(shiftingSettings(0.08).h());
-    shiftParticles(s.after, sim.grid(), kernel.radius(), A, kernel.h());
+    shiftParticles(s.after, sim.grid(), kernel.radius(), A, kernel.h(), near);
     return s;
 }
 
@@ -124,6 +124,52 @@ TEST(Shifting, LeavesTheSurfaceItsVicinityAndWallsAlone) {
     }
     EXPECT_GT(surface, 2 * kN); // the left, right and top edges (41 of their particles)
     EXPECT_GT(moved, 20);       // the jittered bulk was shifted
+}
+
+// delta+-SPH's treatment (Sun et al. 2017): near the surface each particle keeps the part of its shift
+// along the surface, orthogonal to the normal n = the weighted mean of -grad C over the free-surface
+// particles within 2h (brute force here: every particle, weights (1 - r^2 / 4h^2)^2); in the bulk the
+// shift is the full one; a splash (div r < kSplashDivR) stays where it is.
+TEST(Shifting, TangentialKeepsTheShiftAlongTheSurface) {
+    ParticleSet ps = lattice(kN, kDx, 1000.0, 0.1, 11);
+    ps.add(Vec(0.0, 0.5), Vec::Zero(), 1000.0, ps.m[0], ParticleType::Fluid); // a lone drop above
+    const Real A = 0.08;
+    const Shifted dropped = shifted(ps, A);
+    const Shifted tangential = shifted(ps, A, ShiftNearSurface::Tangential);
+    const Real h = shiftingSettings(A).h();
+    const Real radius2 = std::pow(CubicSplineKernel(h).radius(), 2);
+    const ParticleSet& before = tangential.before;
+    int alongSurface = 0, bulk = 0;
+    for (int a = 0; a < before.size(); ++a) {
+        const Vec moved = tangential.after.r[a] - before.r[a];
+        if (before.divR[a] < kSplashDivR) {
+            EXPECT_TRUE(moved.isZero()) << "splash particle " << before.id[a];
+            continue;
+        }
+        Vec normal = Vec::Zero();
+        bool near = false;
+        for (int b = 0; b < before.size(); ++b) {
+            const Real q2 = (before.r[a] - before.r[b]).squaredNorm() / radius2;
+            if (!before.isFluid(b) || before.divR[b] >= kFreeSurfaceDivR || q2 >= 1.0) continue;
+            near = true;
+            normal -= (1.0 - q2) * (1.0 - q2) * before.gradC[b];
+        }
+        Vec full = -A * h * h * before.gradC[a];
+        if (near) {
+            normal.normalize();
+            full -= full.dot(normal) * normal;
+            EXPECT_NEAR(moved.dot(normal), 0.0, 1e-12 * h) << "particle " << before.id[a];
+            alongSurface += moved.norm() > 1e-6 * h ? 1 : 0;
+            EXPECT_TRUE((dropped.after.r[a] - dropped.before.r[a]).isZero()); // the default leaves it
+        } else {
+            bulk += moved.norm() > 1e-6 * h ? 1 : 0;
+        }
+        const Real cap = kShiftingMaxStepOverH * h;
+        if (full.norm() > cap) full *= cap / full.norm();
+        EXPECT_NEAR((moved - full).norm(), 0.0, 1e-12 * h) << "particle " << before.id[a];
+    }
+    EXPECT_GT(alongSurface, 4 * kN); // the jittered rows within 2h of the edges moved along them
+    EXPECT_GT(bulk, 20);
 }
 
 // One step with and without shifting from the same jittered lattice: the velocities and densities are

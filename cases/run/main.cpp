@@ -89,6 +89,11 @@ int main(int argc, char** argv) {
         "Particle shifting after each step, delta r = -A h^2 grad C, away from the free surface "
         "(keeps the water from tearing where it is in tension): the coefficient A [-], 0 = off; "
         "default 0 (0.08 keeps the transom's water on the body's flat bottom; cases/transom/README.md)");
+    app.add_option("--shifting-surface", o.shiftingSurface,
+                   "What shifting does within the kernel support of the free surface: dropped (no shift "
+                   "there, Lind et al. 2012) or tangential (the shift's part along the surface, delta+-SPH, "
+                   "Sun et al. 2017); default dropped")
+        ->transform(sph::cases::choiceOf(sph::shiftNearSurfaceByName()));
     app.add_option("--boundary-viscosity", o.boundaryViscosity,
                    "Factor on alpha between fluid and wall/body particles [-], 0 = free-slip walls; "
                    "default: the case's");

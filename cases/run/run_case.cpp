@@ -112,6 +112,7 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "density-band = " << num(s.densityBand) << "\n";
     out << "wall-repulsion = " << num(s.wallRepulsion) << "\n";
     out << "shifting = " << num(s.shifting) << "\n";
+    out << "shifting-surface = \"" << toString(s.shiftNearSurface) << "\"\n";
     for (const auto& [key, value] : setup.configKeys) out << key << " = " << num(value) << "\n";
     out << std::setprecision(6) << "# derived: dx = " << s.dx << " m, h = " << s.h()
         << " m (h/dx = " << s.hOverDx << "), rho0 = " << s.eos.rho0 << " kg/m^3, gamma = " << s.eos.gamma
