@@ -40,8 +40,25 @@ double resolvedResolution(const RunOverrides& o, double defaultResolution) {
                          defaultResolution, "particles");
 }
 
+std::string toString(Scheme s) {
+    return s == Scheme::Paper ? "paper" : "case";
+}
+
+std::map<std::string, Scheme> schemesByName() {
+    return {{toString(Scheme::Case), Scheme::Case}, {toString(Scheme::Paper), Scheme::Paper}};
+}
+
 void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     SolverSettings& s = setup.settings;
+    if (o.scheme) setup.scheme = *o.scheme;
+    if (setup.scheme == Scheme::Paper) {
+        s.boundary = BoundaryModel::Dynamic;
+        s.boundaryDensityFloor = true;
+        s.boundaryViscosity = 1.0;
+        s.wallRepulsion = 0.0;
+        s.shifting = 0.0;
+        s.shiftNearSurface = ShiftNearSurface::Dropped;
+    }
     s.alpha = checkedOption(o.alpha, "--alpha", 0.0, 10.0, s.alpha);
     s.boundaryViscosity =
         checkedOption(o.boundaryViscosity, "--boundary-viscosity", 0.0, 10.0, s.boundaryViscosity);

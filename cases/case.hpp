@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -22,8 +23,19 @@ class Simulation;
 
 namespace sph::cases {
 
+// A set of physics choices applied together, before the single options that refine them.
+enum class Scheme {
+    Case,  // the case's own choices (the transom's: cases/transom/README.md)
+    Paper, // the paper's model: dynamic boundary particles with density >= rho0, the artificial viscosity
+           // against walls as between fluid particles (no-slip), no wall repulsion, no particle shifting
+};
+std::string toString(Scheme s);
+// Every scheme by its toString name, for the command line.
+std::map<std::string, Scheme> schemesByName();
+
 // The run options the user may override; an empty value keeps the case's default.
 struct RunOverrides {
+    std::optional<Scheme> scheme;            // applied first, then the options below
     std::optional<double> resolution;        // particles across the case's reference length [-]
     std::optional<double> endTime;           // [s]
     std::optional<double> outputInterval;    // [s]
@@ -69,7 +81,8 @@ struct CaseSetup {
     ParticleSet particles;
     SolverSettings settings;
     std::optional<PrescribedMotion> motion;
-    double resolution = 0.0;     // particles across the reference length [-]
+    double resolution = 0.0; // particles across the reference length [-]
+    Scheme scheme = Scheme::Case;
     double referenceSpeed = 0.0; // the speed c0 is a multiple of [m/s]
     double endTime = 0.0;        // [s]
     double outputInterval = 0.0; // [s]

@@ -1,6 +1,6 @@
 // Unit tests of the transom measurements: free surface, water under the bottom, crests.
-#include "cases/transom/bottom_contact.hpp"
 #include "cases/case.hpp"
+#include "cases/transom/bottom_contact.hpp"
 #include "cases/transom/face_wetting.hpp"
 #include "cases/transom/free_surface.hpp"
 #include "cases/transom/transom.hpp"
@@ -257,6 +257,30 @@ TEST(Transom, WallsAndShiftingAtEveryResolution) {
     EXPECT_TRUE(chosen.settings.boundaryDensityFloor);
     EXPECT_EQ(chosen.settings.wallRepulsion, 0.0);
     EXPECT_DOUBLE_EQ(chosen.settings.shifting, 0.08);
+}
+
+// --scheme paper sets the paper's model (dynamic boundary particles floored at rho0, no-slip walls, no
+// repulsion, no shifting) over the case's choices; single options given with it refine it.
+TEST(Transom, PaperSchemeAndItsRefinements) {
+    TransomParams p;
+    p.froude = 2.5;
+    p.resolution = 2.0;
+    RunOverrides o;
+    o.scheme = Scheme::Paper;
+    const CaseSetup paper = makeTransomSetup(p, o, "transom_fn2.5");
+    EXPECT_EQ(paper.scheme, Scheme::Paper);
+    EXPECT_EQ(paper.settings.boundary, BoundaryModel::Dynamic);
+    EXPECT_TRUE(paper.settings.boundaryDensityFloor);
+    EXPECT_EQ(paper.settings.boundaryViscosity, 1.0);
+    EXPECT_EQ(paper.settings.wallRepulsion, 0.0);
+    EXPECT_EQ(paper.settings.shifting, 0.0);
+    EXPECT_EQ(makeTransomSetup(p, RunOverrides{}, "transom_fn2.5").scheme, Scheme::Case);
+    o.shifting = 0.08;
+    o.boundary = BoundaryModel::PressureExtrapolation;
+    const CaseSetup refined = makeTransomSetup(p, o, "transom_fn2.5");
+    EXPECT_DOUBLE_EQ(refined.settings.shifting, 0.08);
+    EXPECT_EQ(refined.settings.boundary, BoundaryModel::PressureExtrapolation);
+    EXPECT_TRUE(refined.settings.boundaryDensityFloor);
 }
 
 // The averaging window: 3 lambda0 of travel below Fn_T = 2.25 (an intermittently wet transom), 2 above,

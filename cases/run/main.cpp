@@ -78,6 +78,12 @@ int main(int argc, char** argv) {
     app.add_option("--end-time", o.endTime, "Simulated time to run [s]; default: the case's");
     app.add_option("--output-interval", o.outputInterval,
                    "Simulated time between frames [s]; default: the case's");
+    app.add_option("--scheme", o.scheme,
+                   "Physics choices applied together, before the single options below that refine them: "
+                   "case (the case's own; the transom's walls hold suction, with a repulsion) or paper "
+                   "(the paper's model: dynamic boundary particles with density >= rho0, no-slip walls, no "
+                   "wall repulsion, no particle shifting); default case")
+        ->transform(sph::cases::choiceOf(sph::cases::schemesByName()));
     app.add_option("--alpha", o.alpha, "Artificial viscosity coefficient alpha [-]; default: the case's");
     app.add_option(
         "--wall-repulsion", o.wallRepulsion,

@@ -98,6 +98,7 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "# sph_omp effective configuration; rerun with: sph_omp --config config.toml\n";
     out << "case = \"" << setup.name << "\"\n";
     out << "resolution = " << num(setup.resolution) << "\n";
+    out << "scheme = \"" << toString(setup.scheme) << "\"\n";
     out << "end-time = " << num(setup.endTime) << "\n";
     out << "output-interval = " << num(setup.outputInterval) << "\n";
     out << "alpha = " << num(s.alpha) << "\n";
