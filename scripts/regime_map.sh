@@ -1,0 +1,117 @@
+#!/usr/bin/env bash
+# The transom's ventilation regime against the draft Froude number (issue 19, item 4): runs the case
+# `transom` at Fn_T = 1.5, 1.75, 2, 2.25, 2.5, 2.75 and 3, two side by side on one thread each, and writes
+#   OUT/regime_map.csv   one row per Fn_T: the dry fraction, the mean wetted height / T, a1 / T and
+#                        lambda / lambda0 (each with its window halves), the bottom's wetted share and
+#                        mean gap, the run's particles, steps and wall time
+#   OUT/regime_map.png   the dry fraction, the mean wetted height, a1 / T and lambda / lambda0 against Fn_T
+#
+#   bash scripts/regime_map.sh [--exe PATH] [--froude "1.5 2 ..."] [--plot-only] [OUT] [-- RUN OPTIONS]
+#
+# OUT defaults to runs/regime_map. RUN OPTIONS go to every run (e.g. `-- --resolution 2 --window 1`
+# for a cheaper map: the dry fraction is a near-field quantity; say which was used beside the figure).
+# A run that fails is reported in the CSV with its last log line and left out of the plot; the script
+# then exits 1. --plot-only redraws the PNG from OUT/regime_map.csv.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+exe="$here/../build/sph_omp"
+froudes="1.5 1.75 2 2.25 2.5 2.75 3"
+out=""
+plot_only=0
+while [ $# -gt 0 ]; do
+    case $1 in
+    --exe) exe=$2; shift ;;
+    --froude) froudes=$2; shift ;;
+    --plot-only) plot_only=1 ;;
+    --) shift; break ;;
+    -*) echo "regime_map: unknown option '$1'" >&2; exit 2 ;;
+    *) out=$1 ;;
+    esac
+    shift
+done
+run_options=("$@")
+out=${out:-runs/regime_map}
+mkdir -p "$out"
+csv="$out/regime_map.csv"
+columns=(dry_fraction mean_wetted_height_over_T a1_over_T a1_first_half_over_T a1_second_half_over_T
+    lambda_over_lambda0 lambda_first_half_over_lambda0 lambda_second_half_over_lambda0
+    bottom_wetted_fraction bottom_mean_gap_over_T max_fluid_in_body)
+
+metric() { awk -F, -v k="$2" '$1==k {print $2}' "$1/metrics.csv"; }
+
+one_run() { # one_run FN: the run into OUT/fn_FN, its log beside it
+    local dir="$out/fn_$1"
+    rm -rf "$dir"
+    OMP_NUM_THREADS=1 "$exe" --case transom --froude "$1" --output "$dir" "${run_options[@]}" >"$dir.log" 2>&1
+}
+
+if [ "$plot_only" = 0 ]; then
+    [ -x "$exe" ] || { echo "regime_map: $exe not found (bash scripts/build.sh)" >&2; exit 2; }
+    echo "regime_map: Fn_T = $froudes, options: ${run_options[*]:-(the defaults)}, into $out"
+    # Two at a time, one thread each.
+    pending=($froudes)
+    while [ ${#pending[@]} -gt 0 ]; do
+        one_run "${pending[0]}" &
+        first=$!
+        second=""
+        if [ ${#pending[@]} -gt 1 ]; then
+            one_run "${pending[1]}" &
+            second=$!
+        fi
+        wait "$first" || true
+        [ -z "$second" ] || wait "$second" || true
+        pending=("${pending[@]:2}")
+    done
+    header="froude,$(IFS=,; echo "${columns[*]}"),particles,steps,wall_s,status"
+    echo "$header" >"$csv"
+    for fn in $froudes; do
+        dir="$out/fn_$fn"
+        if [ -f "$dir/metrics.csv" ] && [ "$(metric "$dir" window_samples)" != "0" ]; then
+            row="$fn"
+            for c in "${columns[@]}"; do row="$row,$(metric "$dir" "$c")"; done
+            summary=$(awk '/^summary:/ {print $2 "," $4 "," $6}' "$dir.log")
+            echo "$row,$summary,ok" >>"$csv"
+        else
+            if grep -q "^summary:" "$dir.log"; then
+                reason="the run ended before the averaging window opened"
+            else
+                reason=$(tail -n 1 "$dir.log" | tr ',' ';')
+            fi
+            echo "$fn$(printf ',%.0s' "${columns[@]}"),,,,failed: $reason" >>"$csv"
+        fi
+    done
+    column -s, -t "$csv"
+fi
+
+[ -f "$csv" ] || { echo "regime_map: $csv not found (run without --plot-only first)" >&2; exit 2; }
+if ! grep -q ",ok$" "$csv"; then
+    echo "regime_map: no run reached its averaging window: no PNG"
+elif command -v gnuplot >/dev/null; then
+    gnuplot <<GP
+set termoption noenhanced
+set terminal pngcairo size 1100,900
+set datafile separator ','
+set output '$out/regime_map.png'
+set multiplot layout 2,2 title 'Transom regime against Fn_T (bars: the window halves)'
+set grid
+set xlabel 'Fn_T'
+set xrange [1.4:3.1]
+set key off
+set ylabel 'transom dry fraction'
+set yrange [0:1]
+plot '$csv' using 1:(strcol(16) eq 'ok' ? \$2 : 1/0) with linespoints pt 7
+set ylabel 'mean wetted height / T'
+set yrange [0:*]
+plot '$csv' using 1:(strcol(16) eq 'ok' ? \$3 : 1/0) with linespoints pt 7
+set ylabel 'a1 / T'
+set yrange [*:*]
+plot '$csv' using 1:(strcol(16) eq 'ok' ? \$4 : 1/0):5:6 with yerrorbars pt 7, '' using 1:4 with lines
+set ylabel 'lambda / lambda0'
+plot '$csv' using 1:(strcol(16) eq 'ok' ? \$7 : 1/0):8:9 with yerrorbars pt 7, '' using 1:7 with lines
+unset multiplot
+GP
+    echo "regime_map: $csv, $out/regime_map.png"
+else
+    echo "regime_map: $csv (gnuplot not installed: no PNG; apt-get install gnuplot-nox)"
+fi
+! grep -q ",failed:" "$csv"
