@@ -55,6 +55,7 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
         s.boundary = BoundaryModel::Dynamic;
         s.boundaryDensityFloor = true;
         s.boundaryViscosity = 1.0;
+        s.xsphAgainstWalls = true;
         s.wallRepulsion = 0.0;
         s.shifting = 0.0;
         s.shiftNearSurface = ShiftNearSurface::Dropped;
@@ -71,6 +72,7 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     if (o.viscosity) s.viscosity = *o.viscosity;
     if (o.boundary) s.boundary = *o.boundary;
     if (o.boundaryFloor) s.boundaryDensityFloor = *o.boundaryFloor;
+    if (o.xsphWalls) s.xsphAgainstWalls = *o.xsphWalls;
     s.densityBand = checkedOption(o.densityBand, "--density-band", 1e-4, 10.0, s.densityBand);
     s.wallRepulsion = checkedOption(o.wallRepulsion, "--wall-repulsion", 0.0, 1e6, s.wallRepulsion);
     s.shifting = checkedOption(o.shifting, "--shifting", 0.0, 1.0, s.shifting);

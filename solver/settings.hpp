@@ -44,9 +44,12 @@ struct SolverSettings {
     Real dx = 0.01;     // initial particle spacing [m]
     Real hOverDx = 1.3; // smoothing length / spacing [-]
     ViscosityModel viscosity = ViscosityModel::Artificial;
-    Real alpha = 0.01;             // artificial viscosity coefficient [-]
-    Real boundaryViscosity = 1.0;  // factor on alpha against wall/body particles [-]; 0 = free slip
-    Real eps = 0.5;                // XSPH coefficient [-]; 0 switches the XSPH pass off
+    Real alpha = 0.01;            // artificial viscosity coefficient [-]
+    Real boundaryViscosity = 1.0; // factor on alpha against wall/body particles [-]; 0 = free slip
+    Real eps = 0.5;               // XSPH coefficient [-]; 0 switches the XSPH pass off
+    // Whether wall and body particles take part in a fluid particle's XSPH mean (the paper's, METHOD.md);
+    // off, the fluid's transport velocity is not drawn toward the walls' (consistent with free-slip walls).
+    bool xsphAgainstWalls = true;
     Real cfl = 0.2;                // Courant number of the Monaghan & Kos time step [-]
     int filterInterval = 30;       // MLS density filter every N steps; 0 = off
     Vec gravity = Vec(0.0, -9.81); // [m/s^2]

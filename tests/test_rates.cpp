@@ -127,6 +127,32 @@ TEST(Rates, XsphMovesAParticleTowardsItsNeighboursVelocity) {
     EXPECT_GT(sim.particles().drdt[a].x(), 0.0);
 }
 
+// Fluid at rest over a wall row moving at 1 m/s (a towed body's bottom): with the walls in the XSPH mean
+// (the paper's) the fluid's transport velocity is drawn toward the wall's, by eps sum_b m_b / rhobar W_ab
+// (v_b - v_a) over the wall particles, written out here; with --xsph-walls off it stays the fluid's own.
+TEST(Rates, XsphAgainstWallsOnlyWhenOn) {
+    const Real dx = 0.01;
+    auto transport = [&](bool walls) {
+        ParticleSet ps;
+        for (int i = -4; i <= 4; ++i) {
+            ps.add(Vec(i * dx, 0.0), Vec::Zero(), 1000.0, 0.1, ParticleType::Fluid);
+            ps.add(Vec(i * dx, dx), Vec(1.0, 0.0), 1000.0, 0.1, ParticleType::Wall);
+        }
+        SolverSettings s = freeSettings(dx);
+        s.eps = 0.5;
+        s.xsphAgainstWalls = walls;
+        Simulation sim(ps, s);
+        sim.evaluateRates(0.0);
+        return sim.particles().drdt[indexOfId(sim.particles(), 8)]; // the middle fluid particle (i = 0)
+    };
+    const CubicSplineKernel kernel(freeSettings(dx).h());
+    Real expected = 0.0;
+    for (int i = -4; i <= 4; ++i) expected += 0.5 * 0.1 / 1000.0 * kernel.value(dx * std::sqrt(i * i + 1.0));
+    EXPECT_NEAR(transport(true).x(), expected, 1e-12);
+    EXPECT_GT(transport(true).x(), 0.1);
+    EXPECT_EQ(transport(false), Vec::Zero());
+}
+
 // A fluid particle in tension (rho < rho0, P < 0) beside a wall particle at P = 0, at rest, no gravity:
 // the paper's symmetric term -m_b (P_a/rho_a^2 + P_b/rho_b^2) grad W pulls it onto the wall; with the
 // floored dynamic boundary (a wall never pulls) the pair's pressure term is max(..., 0) = 0. A second

@@ -128,6 +128,11 @@ int main(int argc, char** argv) {
            "fluid's pair pressure term against it >= 0, not even fluid in tension; off: a wall holds "
            "suction; default: the case's")
         ->transform(sph::cases::choiceOf(onOff));
+    app.add_option("--xsph-walls", o.xsphWalls,
+                   "on: wall and body particles take part in the fluid's XSPH mean (the paper's); off: the "
+                   "mean is over fluid neighbours only, so the fluid is not carried with the walls "
+                   "(consistent with free-slip walls); default: on")
+        ->transform(sph::cases::choiceOf(onOff));
     app.add_option("--density-band", o.densityBand,
                    "Health monitor: stop when a fluid density leaves rho0 (1 +- band) [-]; default 0.3");
     app.add_option("--filter-interval", o.filterInterval,

@@ -106,6 +106,7 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "c0 = " << num(s.eos.c0) << "\n";
     out << "cfl = " << num(s.cfl) << "\n";
     out << "eps = " << num(s.eps) << "\n";
+    out << "xsph-walls = \"" << (s.xsphAgainstWalls ? "on" : "off") << "\"\n";
     out << "filter-interval = " << s.filterInterval << "\n";
     out << "viscosity = \"" << toString(s.viscosity) << "\"\n";
     out << "boundary = \"" << toString(s.boundary) << "\"\n";
