@@ -31,6 +31,8 @@ void checkCaseOptions(const CaseInfo& info, const RunOverrides& o) {
     if (o.ramp && !info.takesRamp) throw std::invalid_argument("case '" + info.name + "' takes no --ramp");
     if (o.window && !info.takesWindow)
         throw std::invalid_argument("case '" + info.name + "' takes no --window");
+    if (o.develop && !info.takesWindow)
+        throw std::invalid_argument("case '" + info.name + "' takes no --develop");
     if (o.paperResolution && !info.hasPaperResolution)
         throw std::invalid_argument("case '" + info.name + "' has no paper resolution");
 }

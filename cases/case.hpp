@@ -55,11 +55,12 @@ struct RunOverrides {
     std::optional<double> shifting;      // particle shifting coefficient A [-], 0 = off
     // what shifting does within the kernel support of the free surface
     std::optional<ShiftNearSurface> shiftingSurface;
-    bool paperResolution = false; // --resolution paper (cases that have one)
-    std::optional<double> froude; // transom: Fn_T [-]
-    std::optional<double> draft;  // transom: T [m]
-    std::optional<double> ramp;   // transom: speed ramp [T / U]
-    std::optional<double> window; // transom: travel during the averaging window [lambda0]
+    bool paperResolution = false;  // --resolution paper (cases that have one)
+    std::optional<double> froude;  // transom: Fn_T [-]
+    std::optional<double> draft;   // transom: T [m]
+    std::optional<double> ramp;    // transom: speed ramp [T / U]
+    std::optional<double> window;  // transom: travel during the averaging window [lambda0]
+    std::optional<double> develop; // transom: travel after the ramp before the window [lambda0]
 };
 
 // Something a case records while it runs (front position, wave cuts, ...), in CSV in the output folder.

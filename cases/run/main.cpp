@@ -75,6 +75,10 @@ int main(int argc, char** argv) {
                    "Transom: the body's travel during the averaging window of the wake's statistics "
                    "[lambda0] (the tank grows with it); default 3 below Fn_T = 2.25 (an intermittently wet "
                    "transom), else 2");
+    app.add_option("--develop", o.develop,
+                   "Transom: the body's travel after the ramp before the averaging window opens [lambda0] "
+                   "(the developed wake behind the transom is about half of it; the tank grows with it); "
+                   "default 6");
     app.add_option("--end-time", o.endTime, "Simulated time to run [s]; default: the case's");
     app.add_option("--output-interval", o.outputInterval,
                    "Simulated time between frames [s]; default: the case's");
