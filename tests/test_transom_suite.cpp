@@ -11,5 +11,7 @@ TEST(Validation, TransomAtTwoParticlesPerDraft) {
     const sph::test::TransomRun fn25 = sph::test::runTransom(2.5, 2.0);
     sph::test::expectWithinPhysicalBounds(fn2);
     sph::test::expectWithinPhysicalBounds(fn25);
+    sph::test::expectWaterOnTheBottom(fn2, false);
+    sph::test::expectWaterOnTheBottom(fn25, false);
     EXPECT_GT(fn25.results.dryFraction, fn2.results.dryFraction);
 }

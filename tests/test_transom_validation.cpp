@@ -26,6 +26,8 @@ TEST(TransomValidation, Froude2And25AgainstPhysicalBounds) {
     b.join();
     sph::test::expectWithinPhysicalBounds(fn2);
     sph::test::expectWithinPhysicalBounds(fn25);
+    sph::test::expectWaterOnTheBottom(fn2, true);
+    sph::test::expectWaterOnTheBottom(fn25, true);
     EXPECT_GT(fn25.results.dryFraction, fn2.results.dryFraction);
 }
 

@@ -109,4 +109,21 @@ inline void expectWithinPhysicalBounds(const TransomRun& run) {
     EXPECT_LE(c.a1, 2.0);
 }
 
+// The water under the flat bottom (VALIDATION.md section 3: it stays on the bottom and leaves the body at
+// the transom's edge; a gap is the tensile instability, never physics), over the window, T = 1 m:
+// - from T/dx = 3 up (fullCriteria), issue 19's check: wetted (gap below T/4) in at least 90% of the
+//   (station, sample) pairs and a mean gap of at most 0.1 T;
+// - at the suite's T/dx = 2, where T/4 is half a particle spacing and 0.1 T a fifth of one, the mean gap
+//   below the rule's own wetting threshold T/4 (without shifting, the default until 2026-12-17, the water
+//   tore from the bottom: 0.34-0.75 T at T/dx = 3 and 0.40-0.81 T at T/dx = 2).
+inline void expectWaterOnTheBottom(const TransomRun& run, bool fullCriteria) {
+    const cases::TransomResults& r = run.results;
+    std::cout << "  flat bottom: wetted " << r.bottomWettedFraction << ", mean gap " << r.bottomMeanGap
+              << " T\n";
+    EXPECT_LE(r.bottomMeanGap, 0.25);
+    if (!fullCriteria) return;
+    EXPECT_GE(r.bottomWettedFraction, 0.9);
+    EXPECT_LE(r.bottomMeanGap, 0.1);
+}
+
 } // namespace sph::test

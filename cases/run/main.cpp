@@ -84,11 +84,15 @@ int main(int argc, char** argv) {
                    "Simulated time between frames [s]; default: the case's");
     app.add_option("--scheme", o.scheme,
                    "Physics choices applied together, before the single options below that refine them: "
-                   "case (the case's own; the transom's walls hold suction, with a repulsion) or paper "
-                   "(the paper's model: dynamic boundary particles with density >= rho0, no-slip walls, no "
-                   "wall repulsion, no particle shifting); default case")
+                   "case (the case's own; the transom's: walls that hold suction with a repulsion, free "
+                   "slip, particle shifting, alpha 0.005) or paper (the paper's model: dynamic boundary "
+                   "particles with density >= rho0, no-slip walls, no wall repulsion, no particle "
+                   "shifting; the transom's alpha 0.02); default case")
         ->transform(sph::cases::choiceOf(sph::cases::schemesByName()));
-    app.add_option("--alpha", o.alpha, "Artificial viscosity coefficient alpha [-]; default: the case's");
+    app.add_option(
+        "--alpha", o.alpha,
+        "Artificial viscosity coefficient alpha [-]; default: the case's (transom 0.005, dam break "
+        "0.02, tank 0.1)");
     app.add_option(
         "--wall-repulsion", o.wallRepulsion,
         "Monaghan's repulsive force of wall/body particles on fluid closer than 0.8 dx, strength "
@@ -98,7 +102,7 @@ int main(int argc, char** argv) {
         "--shifting", o.shifting,
         "Particle shifting after each step, delta r = -A h^2 grad C, away from the free surface "
         "(keeps the water from tearing where it is in tension): the coefficient A [-], 0 = off; "
-        "default 0 (0.08 keeps the transom's water on the body's flat bottom; cases/transom/README.md)");
+        "default: the case's (transom 0.08, which keeps the water on the body's flat bottom; the others 0)");
     app.add_option("--shifting-surface", o.shiftingSurface,
                    "What shifting does within the kernel support of the free surface: dropped (no shift "
                    "there, Lind et al. 2012) or tangential (the shift's part along the surface, delta+-SPH, "
@@ -106,7 +110,7 @@ int main(int argc, char** argv) {
         ->transform(sph::cases::choiceOf(sph::shiftNearSurfaceByName()));
     app.add_option("--boundary-viscosity", o.boundaryViscosity,
                    "Factor on alpha between fluid and wall/body particles [-], 0 = free-slip walls; "
-                   "default: the case's");
+                   "default: the case's (transom 0, the others 1)");
     auto* c0 =
         app.add_option("--c0", o.c0, "Reference sound speed c0 [m/s]; default: c0-factor x reference speed");
     auto* c0f = app.add_option("--c0-factor", o.c0Factor, "c0 / the case's reference speed [-]; default 10");

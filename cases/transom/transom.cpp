@@ -158,7 +158,9 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     s.dx = L.dx;
     setup.referenceSpeed = L.U;
     s.eos.c0 = p.c0Factor * L.U;
-    s.alpha = p.alpha;
+    // The paper leaves alpha free; its scheme here keeps the common 0.02 for waves (VALIDATION.md
+    // section 4), the default here until 2026-12-17.
+    s.alpha = o.scheme == Scheme::Paper ? 0.02 : p.alpha;
     const double wallTop = (p.freeboard + 1.0) * L.T;
     const double margin = (kWallLayers + 2) * L.dx;
     s.domain = {Vec(-margin, -L.depth - margin), Vec(L.tankLength + margin, wallTop + 3.0 * L.T)};
@@ -172,10 +174,13 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     s.boundary = BoundaryModel::PressureExtrapolation;
     s.boundaryDensityFloor = false;
     s.wallRepulsion = p.wallRepulsion * L.g * L.T;
-    // Particle shifting (off by default) keeps the water under the flat bottom from tearing where it is
-    // in tension, but then the wakes flatten and the transoms wet, against the paper's regime (README.md
-    // here, "The water under the body").
+    // Particle shifting keeps the water under the flat bottom from tearing where it is in tension (the
+    // tensile instability); free-slip walls keep the bottom's artificial boundary layer (as thick as the
+    // draft at Re_eff of about 100) from slowing the water that leaves the transom; alpha 0.005 makes
+    // the transom drier at Fn_T = 2.5 than at 2 (README.md here, "The water under the body").
+    // --scheme paper restores the paper's model.
     s.shifting = p.shifting;
+    s.boundaryViscosity = p.boundaryViscosity;
     applyCommonOverrides(o, setup);
 
     const TaitEos eos = s.eos;
