@@ -11,13 +11,15 @@ bool onFreeSurface(const ParticleSet& ps, int b) {
 }
 
 // The free surface within `radius` of particle a: whether there is any, and the kernel-like weighted
-// sum of -grad C over its particles (the outward normal, not normalised).
+// sum of -grad C over its particles (the outward normal, not normalised; only if withNormal, else the
+// search stops at the first surface particle).
 struct SurfaceNearby {
     bool found = false;
     Vec normal = Vec::Zero();
 };
 
-SurfaceNearby surfaceNear(const ParticleSet& ps, const neighbors::CellGrid& grid, Real radius2, int a) {
+SurfaceNearby surfaceNear(const ParticleSet& ps, const neighbors::CellGrid& grid, Real radius2, int a,
+                          bool withNormal) {
     SurfaceNearby s;
     int begin[3], end[3];
     const int ranges = grid.neighborRanges(grid.cellOf(a), begin, end);
@@ -27,6 +29,7 @@ SurfaceNearby surfaceNear(const ParticleSet& ps, const neighbors::CellGrid& grid
             const Real q2 = (ps.r[a] - ps.r[b]).squaredNorm() / radius2;
             if (q2 >= 1.0) continue;
             s.found = true;
+            if (!withNormal) return s;
             s.normal -= (1.0 - q2) * (1.0 - q2) * ps.gradC[b];
         }
     return s;
@@ -45,7 +48,7 @@ void shiftParticles(ParticleSet& ps, const neighbors::CellGrid& grid, Real radiu
         if (!ps.isFluid(a) || (tangential && ps.divR[a] < kSplashDivR)) continue;
         if (!tangential && onFreeSurface(ps, a)) continue;
         Vec shift = -A * h * h * ps.gradC[a];
-        const SurfaceNearby surface = surfaceNear(ps, grid, radius * radius, a);
+        const SurfaceNearby surface = surfaceNear(ps, grid, radius * radius, a, tangential);
         if (surface.found) {
             const Real length = surface.normal.norm();
             if (!tangential || length == 0.0) continue;
