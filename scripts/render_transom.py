@@ -3,8 +3,10 @@
 # Usage: pvbatch render_transom.py SERIES.pvd OUT.png DRAFT_m LAMBDA0_m DX_m
 import sys
 
-from paraview.simple import (Calculator, ColorBy, GetActiveViewOrCreate, GetColorTransferFunction, PVDReader,
-                             SaveScreenshot, Show, Threshold, UpdatePipeline)
+import math
+
+from paraview.simple import (Calculator, ColorBy, GetActiveViewOrCreate, GetColorTransferFunction, GetScalarBar,
+                             PVDReader, SaveScreenshot, Show, Threshold, UpdatePipeline)
 
 pvd, png = sys.argv[1], sys.argv[2]
 T, lambda0, dx = (float(v) for v in sys.argv[3:6])
@@ -48,7 +50,17 @@ fluidShow.GaussianRadius = 0.5 * dx
 ColorBy(fluidShow, ("POINTS", "Velocity", "Magnitude"))
 lut = GetColorTransferFunction("Velocity")
 lut.ApplyPreset("Cool to Warm", True)
+U = math.sqrt(9.81 * lambda0 / (2.0 * math.pi))  # lambda0 = 2 pi U^2 / g
+lut.RescaleTransferFunction(0.0, 1.5 * U)  # a fixed range: frames and runs compare by eye
 fluidShow.SetScalarBarVisibility(view, True)
+bar = GetScalarBar(lut, view)
+bar.Title, bar.ComponentTitle = "speed (tank frame)", "[m/s]"
+bar.TitleColor = bar.LabelColor = [0.0, 0.0, 0.0]  # the default white vanishes on the white background
+bar.Orientation = "Horizontal"
+bar.WindowLocation = "Any Location"
+bar.Position = [0.03, 0.82]
+bar.ScalarBarLength = 0.3
+bar.AddRangeLabels = 0
 wallShow = Show(walls, view)
 wallShow.SetRepresentationType("Point Gaussian")
 wallShow.GaussianRadius = 0.5 * dx

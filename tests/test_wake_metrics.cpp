@@ -230,7 +230,7 @@ TEST(Transom, BodySurfaceHasNoHoles) {
 
 // The transom's walls hold suction (extrapolated pressure, no floor) with Monaghan's repulsion of
 // strength g T, free slip (no artificial viscosity against them), with particle shifting (A = 0.08)
-// and alpha 0.005, at every resolution, the paper's (about its 480,000 particles) included; the options
+// and alpha 0.01, at every resolution, the paper's (about its 480,000 particles) included; the options
 // override them.
 TEST(Transom, WallsAndShiftingAtEveryResolution) {
     TransomParams p;
@@ -248,7 +248,7 @@ TEST(Transom, WallsAndShiftingAtEveryResolution) {
         EXPECT_DOUBLE_EQ(s->settings.wallRepulsion, 9.81 * 2.0); // g T, T = 2 m
         EXPECT_EQ(s->settings.shifting, 0.08);
         EXPECT_EQ(s->settings.boundaryViscosity, 0.0);
-        EXPECT_EQ(s->settings.alpha, 0.005);
+        EXPECT_EQ(s->settings.alpha, 0.01);
     }
     RunOverrides dynamic;
     dynamic.boundary = BoundaryModel::Dynamic;

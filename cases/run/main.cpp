@@ -85,14 +85,13 @@ int main(int argc, char** argv) {
     app.add_option("--scheme", o.scheme,
                    "Physics choices applied together, before the single options below that refine them: "
                    "case (the case's own; the transom's: walls that hold suction with a repulsion, free "
-                   "slip, particle shifting, alpha 0.005) or paper (the paper's model: dynamic boundary "
+                   "slip, particle shifting, alpha 0.01) or paper (the paper's model: dynamic boundary "
                    "particles with density >= rho0, no-slip walls, no wall repulsion, no particle "
                    "shifting; the transom's alpha 0.02); default case")
         ->transform(sph::cases::choiceOf(sph::cases::schemesByName()));
-    app.add_option(
-        "--alpha", o.alpha,
-        "Artificial viscosity coefficient alpha [-]; default: the case's (transom 0.005, dam break "
-        "0.02, tank 0.1)");
+    app.add_option("--alpha", o.alpha,
+                   "Artificial viscosity coefficient alpha [-]; default: the case's (transom 0.01, dam break "
+                   "0.02, tank 0.1)");
     app.add_option(
         "--wall-repulsion", o.wallRepulsion,
         "Monaghan's repulsive force of wall/body particles on fluid closer than 0.8 dx, strength "

@@ -176,8 +176,9 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     s.wallRepulsion = p.wallRepulsion * L.g * L.T;
     // Particle shifting keeps the water under the flat bottom from tearing where it is in tension (the
     // tensile instability); free-slip walls keep the bottom's artificial boundary layer (as thick as the
-    // draft at Re_eff of about 100) from slowing the water that leaves the transom; alpha 0.005 makes
-    // the transom drier at Fn_T = 2.5 than at 2 (README.md here, "The water under the body").
+    // draft at Re_eff of about 100) from slowing the water that leaves the transom; alpha 0.01 makes
+    // the transom drier at Fn_T = 2.5 than at 2 and keeps the wave inside its bounds (README.md here,
+    // "The water under the body").
     // --scheme paper restores the paper's model.
     s.shifting = p.shifting;
     s.boundaryViscosity = p.boundaryViscosity;

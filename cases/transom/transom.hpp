@@ -27,7 +27,7 @@ struct TransomParams {
     double sampleInterval = 0.5;         // eta sampling interval [T / U]
     double outputInterval = 2.5;         // frame interval [T / U]
     double c0Factor = 10.0;              // c0 / U [-]
-    double alpha = 0.005;                // artificial viscosity [-] (Re_eff 370 at T/dx = 3; README.md here)
+    double alpha = 0.01;                 // artificial viscosity [-] (Re_eff 185 at T/dx = 3; README.md here)
     double wallRepulsion = 1.0;          // Monaghan's wall repulsion strength D / (g T) [-]
     double shifting = 0.08;         // particle shifting coefficient A [-], 0 = off (cases/transom/README.md)
     double boundaryViscosity = 0.0; // factor on alpha against walls and body [-]: 0 = free-slip walls
