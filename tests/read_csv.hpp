@@ -1,28 +1,10 @@
-// Reading back the numeric CSV files a run writes (diagnostics.csv, front.csv, ...).
+// Reading back the numeric CSV files a run writes (diagnostics.csv, front.csv, ...): io's reader.
 #pragma once
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <string>
-#include <vector>
+#include "io/csv_reader.hpp"
 
 namespace sph::test {
 
-// Rows of a numeric CSV (header skipped).
-inline std::vector<std::vector<double>> readCsv(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    std::string line;
-    std::getline(in, line);
-    std::vector<std::vector<double>> rows;
-    while (std::getline(in, line)) {
-        std::vector<double> row;
-        std::stringstream ss(line);
-        std::string cell;
-        while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
-        rows.push_back(row);
-    }
-    return rows;
-}
+using io::readCsv;
 
 } // namespace sph::test

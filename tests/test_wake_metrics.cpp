@@ -4,6 +4,7 @@
 #include "cases/transom/face_wetting.hpp"
 #include "cases/transom/free_surface.hpp"
 #include "cases/transom/transom.hpp"
+#include "cases/transom/upstream_state.hpp"
 #include "cases/transom/wake_metrics.hpp"
 
 #include <gtest/gtest.h>
@@ -94,6 +95,41 @@ TEST(BottomContact, GapsUnderAFlatBottom) {
     // Gaps 0, 0.6 and, with no water above yMin, bottom - yMin = 3: mean 1.2; one station of three wet.
     EXPECT_NEAR(c.meanGap, (0.0 + 0.6 + 3.0) / 3.0, 1e-9);
     EXPECT_NEAR(c.wettedFraction, 1.0 / 3.0, 1e-12);
+}
+
+// Water ahead of the bow: a layer whose surface stands at 0.3 for x in [0, 4) and at 0.1 for x in [4, 8),
+// moving at 0.5 m/s (and, below y = -1, at 0.1 m/s): over [2, 6) the level is the bins' mean 0.2 and the
+// speed the mean over every particle there; a region without water gives NaN; the effective Froude
+// number is the body's speed relative to that water over the depth of its bottom below the level.
+TEST(UpstreamState, LevelAndSpeedOfTheWaterAhead) {
+    const double dx = 0.1;
+    std::vector<Vec> fluid, velocity;
+    for (int i = 0; i < 80; ++i)
+        for (int j = 0; j < 40; ++j) {
+            const double x = (i + 0.5) * dx, top = x < 4.0 ? 0.3 : 0.1, y = top - (j + 0.5) * dx;
+            fluid.emplace_back(x, y);
+            velocity.emplace_back(y < -1.0 ? 0.1 : 0.5, 0.0);
+        }
+    SurfaceRule rule;
+    rule.radius = 0.26;
+    rule.dx = dx;
+    rule.halfWidth = 0.25;
+    const UpstreamState s = upstreamState(fluid, velocity, 2.0, 6.0, 0.5, rule);
+    EXPECT_NEAR(s.level, 0.2, 1e-9);
+    double sum = 0.0;
+    int n = 0;
+    for (size_t k = 0; k < fluid.size(); ++k)
+        if (fluid[k].x() >= 2.0 && fluid[k].x() < 6.0) sum += velocity[k].x(), ++n;
+    EXPECT_NEAR(s.speed, sum / n, 1e-12);
+    EXPECT_GT(s.speed, 0.1);
+    EXPECT_LT(s.speed, 0.5);
+    const UpstreamState none = upstreamState(fluid, velocity, 9.0, 12.0, 0.5, rule);
+    EXPECT_TRUE(std::isnan(none.level));
+    EXPECT_TRUE(std::isnan(none.speed));
+    const UpstreamState still{0.0, 0.0};
+    EXPECT_NEAR(effectiveFroude(2.0 * std::sqrt(9.81), 1.0, 9.81, still), 2.0, 1e-12);
+    const UpstreamState raised{0.44, 0.1 * 2.0 * std::sqrt(9.81)};
+    EXPECT_NEAR(effectiveFroude(2.0 * std::sqrt(9.81), 1.0, 9.81, raised), 2.0 * 0.9 / 1.2, 1e-12);
 }
 
 TEST(WakeMetrics, TimeStatisticsSkipMissingSamples) {

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
-#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -26,8 +25,14 @@ TransomProbe::TransomProbe(const TransomParams& p, const TransomLayout& layout, 
 }
 
 std::vector<std::string> TransomProbe::csvColumns() const {
-    std::vector<std::string> columns{"t_s", "transom_x_m", "wetted_height_m", "fluid_in_body",
-                                     "bottom_gap_m"};
+    std::vector<std::string> columns{"t_s",
+                                     "transom_x_m",
+                                     "wetted_height_m",
+                                     "fluid_in_body",
+                                     "bottom_gap_m",
+                                     "bottom_wetted_fraction",
+                                     "upstream_level_m",
+                                     "upstream_speed_m_per_s"};
     for (double xi : xi_) {
         std::ostringstream name;
         name << "eta_xi" << xi / layout_.T << "T";
@@ -46,14 +51,16 @@ void TransomProbe::open(const std::filesystem::path& dir) {
 }
 
 void TransomProbe::save(io::CheckpointWriter& out) {
-    out.put(std::string("transom probe 2")); // 2: with the bottom's contact
+    out.put(std::string("transom probe 4")); // 2: the bottom's contact; 3: its share wetted; 4: upstream
     out.put(nextSample_);
     out.put(results_.maxFluidInBody);
-    out.put<std::uint64_t>(window_.size());
-    for (const std::vector<double>& eta : window_) out.put(eta);
-    out.put(windowWetted_);
-    out.put(windowBottomGap_);
-    out.put(windowBottomWetted_);
+    out.put<std::uint64_t>(window_.eta.size());
+    for (const std::vector<double>& eta : window_.eta) out.put(eta);
+    out.put(window_.wettedHeight);
+    out.put(window_.bottomGap);
+    out.put(window_.bottomWetted);
+    out.put(window_.upstreamLevel);
+    out.put(window_.upstreamSpeed);
     out.put(csv_->bytes());
     matrix_.flush();
     out.put(static_cast<std::uintmax_t>(matrix_.tellp()));
@@ -61,14 +68,16 @@ void TransomProbe::save(io::CheckpointWriter& out) {
 
 void TransomProbe::resume(const std::filesystem::path& dir, io::CheckpointReader& in) {
     dir_ = dir;
-    in.expect("transom probe 2");
+    in.expect("transom probe 4");
     nextSample_ = in.get<double>();
     results_.maxFluidInBody = in.get<int>();
-    window_.resize(in.getCount(sizeof(std::uint64_t)));
-    for (std::vector<double>& eta : window_) in.get(eta);
-    in.get(windowWetted_);
-    in.get(windowBottomGap_);
-    in.get(windowBottomWetted_);
+    window_.eta.resize(in.getCount(sizeof(std::uint64_t)));
+    for (std::vector<double>& eta : window_.eta) in.get(eta);
+    in.get(window_.wettedHeight);
+    in.get(window_.bottomGap);
+    in.get(window_.bottomWetted);
+    in.get(window_.upstreamLevel);
+    in.get(window_.upstreamSpeed);
     csv_ = std::make_unique<io::CsvWriter>(dir / "eta.csv", csvColumns(), in.get<std::uintmax_t>());
     io::truncateForResume(dir / "eta_xt.dat", in.get<std::uintmax_t>());
     matrix_.open(dir / "eta_xt.dat", std::ios::in | std::ios::out); // tellp is the size, as in CsvWriter
@@ -90,12 +99,14 @@ void TransomProbe::sample(const Simulation& sim) {
     while (nextSample_ <= t) nextSample_ += p_.sampleInterval * layout_.T / layout_.U;
     const ParticleSet& ps = sim.particles();
     const double xt = layout_.transomX(t);
-    std::vector<Vec> fluid;
+    std::vector<Vec> fluid, velocity;
     fluid.reserve(ps.size());
+    velocity.reserve(ps.size());
     int inBody = 0;
     for (int a = 0; a < ps.size(); ++a) {
         if (!ps.isFluid(a)) continue;
         fluid.push_back(ps.r[a]);
+        velocity.push_back(ps.v[a]);
         inBody += deepInsideTransomBody(p_, layout_, ps.r[a], t);
     }
     results_.maxFluidInBody = std::max(results_.maxFluidInBody, inBody);
@@ -107,20 +118,27 @@ void TransomProbe::sample(const Simulation& sim) {
     for (double ahead : bottomAhead_) bottomXs.push_back(xt + ahead);
     const BottomContact bottom =
         bottomContact(fluid, bottomXs, -layout_.T, kDryHeight * layout_.T, stationRule_);
+    const double bow = xt + p_.bodyLength * layout_.T;
+    const UpstreamState upstream = upstreamState(
+        fluid, velocity, bow + kUpstreamFrom * layout_.T,
+        std::min(bow + kUpstreamTo * layout_.T, layout_.tankLength - kUpstreamWallGap * layout_.T),
+        p_.stationSpacing * layout_.T, stationRule_);
 
-    std::vector<double> row{t, xt, wetted, static_cast<double>(inBody), bottom.meanGap};
+    std::vector<double> row{t,
+                            xt,
+                            wetted,
+                            static_cast<double>(inBody),
+                            bottom.meanGap,
+                            bottom.wettedFraction,
+                            upstream.level,
+                            upstream.speed};
     row.insert(row.end(), eta.begin(), eta.end());
     csv_->writeRow(row);
     matrix_ << t * layout_.U / layout_.T;
     for (double e : eta)
         matrix_ << ' ' << (std::isnan(e) ? std::string("NaN") : std::to_string(e / layout_.T));
     matrix_ << '\n' << std::flush;
-    if (t >= layout_.windowStart) {
-        window_.push_back(eta);
-        windowWetted_.push_back(wetted);
-        windowBottomGap_.push_back(bottom.meanGap);
-        windowBottomWetted_.push_back(bottom.wettedFraction);
-    }
+    if (t >= layout_.windowStart) window_.add(eta, wetted, bottom.meanGap, bottom.wettedFraction, upstream);
 }
 
 void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
@@ -137,20 +155,8 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
             r.boundaryLost +=
                 !(x.x() >= box.lo.x() && x.x() <= box.hi.x() && x.y() >= box.lo.y() && x.y() <= box.hi.y());
     }
-    r.windowSamples = static_cast<int>(window_.size());
-    r.profile = timeStatistics(xi_, window_);
-    r.crests = analyseCrests(r.profile, layout_.lambda0);
-    r.halves = crestsOfHalves(xi_, window_, layout_.lambda0);
-    const auto mean = [](const std::vector<double>& v) {
-        return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / v.size();
-    };
-    const auto dry = std::count_if(windowWetted_.begin(), windowWetted_.end(),
-                                   [&](double w) { return w < kDryHeight * T; });
-    r.dryFraction = windowWetted_.empty() ? 0.0 : static_cast<double>(dry) / windowWetted_.size();
-    r.meanWettedHeight = mean(windowWetted_);
-    r.lambdaOverLambda0 = r.crests.lambda / layout_.lambda0;
-    r.bottomMeanGap = mean(windowBottomGap_);
-    r.bottomWettedFraction = mean(windowBottomWetted_);
+    static_cast<WindowStatistics&>(r) = windowStatistics(xi_, window_, layout_.lambda0, kDryHeight * T);
+    r.effectiveFroude = effectiveFroude(layout_.U, T, layout_.g, r.upstream);
 
     io::CsvWriter profile(dir_ / "profile.csv",
                           {"xi_m", "xi_over_T", "xi_over_lambda0", "mean_eta_over_T", "rms_eta_over_T"});
@@ -183,10 +189,19 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
         {"mean_wetted_height_over_T", r.meanWettedHeight / T},
         {"bottom_wetted_fraction", r.bottomWettedFraction},
         {"bottom_mean_gap_over_T", r.bottomMeanGap / T},
+        {"upstream_level_over_T", r.upstream.level / T},
+        {"upstream_speed_over_U", r.upstream.speed / layout_.U},
+        {"effective_froude", r.effectiveFroude},
         {"max_fluid_in_body", r.maxFluidInBody},
-        {"boundary_particles_lost", r.boundaryLost}};
+        {"boundary_particles_lost", r.boundaryLost},
+        {"draft_m", T},
+        {"speed_m_per_s", layout_.U},
+        {"lambda0_m", layout_.lambda0},
+        {"ramp_time_s", layout_.rampTime},
+        {"window_start_s", layout_.windowStart},
+        {"window_end_s", layout_.endTime}};
     std::ostringstream csv;
-    csv << "metric,value\n" << std::setprecision(8);
+    csv << "metric,value\n" << std::setprecision(10);
     for (const auto& [name, value] : metrics) csv << name << ',' << value << '\n';
     std::ofstream(dir_ / "metrics.csv") << csv.str();
 
@@ -207,6 +222,9 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
             << r.meanWettedHeight / T << " T; flat bottom wetted " << 100.0 * r.bottomWettedFraction
             << "% (water within " << kDryHeight << " T of it), mean gap under it " << r.bottomMeanGap / T
             << " T\n"
+            << "  ahead of the bow (" << kUpstreamFrom << "-" << kUpstreamTo << " T): the water's level "
+            << r.upstream.level / T << " T, its speed " << r.upstream.speed / layout_.U
+            << " U: the body meets Fn_T = (U - u) / sqrt(g (T + level)) = " << r.effectiveFroude << "\n"
             << "  most fluid particles inside the body at a sample: " << r.maxFluidInBody
             << ", boundary particles lost: " << r.boundaryLost << "\n";
     if (!c.found)

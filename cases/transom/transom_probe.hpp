@@ -1,12 +1,12 @@
 // The transom probe: eta(xi, t) in the body frame, transom wetting, and the wake statistics.
 #pragma once
 
-#include "cases/transom/bottom_contact.hpp"
 #include "cases/case.hpp"
+#include "cases/transom/bottom_contact.hpp"
 #include "cases/transom/face_wetting.hpp"
 #include "cases/transom/free_surface.hpp"
 #include "cases/transom/transom.hpp"
-#include "cases/transom/wake_metrics.hpp"
+#include "cases/transom/window_statistics.hpp"
 #include "io/csv_writer.hpp"
 
 #include <fstream>
@@ -14,22 +14,10 @@
 
 namespace sph::cases {
 
-struct TransomResults {
-    CrestMetrics crests;
-    // The same from each half of the window alone: their spread is a measure of the statistical
-    // uncertainty of the window's means (an unsteady wake over a window of a few periods).
-    HalvesCrests halves;
-    WakeProfile profile;
-    double dryFraction = 0.0;      // fraction of window samples with a dry transom face [-]
-    double meanWettedHeight = 0.0; // time mean over the window of the wetted face height [m]
-    // The water under the flat bottom (knuckle to transom) over the window: the mean gap between the
-    // bottom and the water's top below it, and the share of (station, sample) pairs wetted.
-    double bottomMeanGap = 0.0;        // [m]
-    double bottomWettedFraction = 0.0; // [-]
-    int windowSamples = 0;
-    int maxFluidInBody = 0; // most fluid particles found inside the body at one sample
-    int boundaryLost = 0;   // at the end: body particles off the body outline, walls off the domain
-    double lambdaOverLambda0 = 0.0;
+struct TransomResults : WindowStatistics {
+    int maxFluidInBody = 0;       // most fluid particles found inside the body at one sample
+    int boundaryLost = 0;         // at the end: body particles off the body outline, walls off the domain
+    double effectiveFroude = 0.0; // the draft Froude number of the water the body meets (upstream_state.hpp)
 };
 
 // Every sampleInterval: eta at stations xi = 0, spacing, ... behind the transom (free-surface rule of
@@ -39,11 +27,19 @@ struct TransomResults {
 // neither a droplet nor a breaker's roof over the cavity wets a dry face); the face counts as dry when it is
 // below kDryHeight T. Under the flat bottom, at stations one station spacing apart from the transom to the
 // bow's knuckle, the gap between the bottom and the top of the water below it by the same rule
-// (bottom_contact.hpp); a station is wetted when the gap is below kDryHeight T. Writes eta.csv, eta_xt.dat
-// (gnuplot nonuniform matrix), and at the end profile.csv and metrics.csv.
+// (bottom_contact.hpp); a station is wetted when the gap is below kDryHeight T. Ahead of the bow, the
+// water's level and speed (upstream_state.hpp), from which the draft Froude number the body meets. Writes
+// eta.csv (every
+// sample: what the window's statistics read, so that sph_transom_window can recompute them for another
+// window), eta_xt.dat (gnuplot nonuniform matrix), and at the end profile.csv and metrics.csv (with the
+// layout's speed, lambda0 and times that place a window).
 class TransomProbe : public Probe {
   public:
     static constexpr double kDryHeight = 0.25; // dry transom: wetted height below this / T
+    // The water ahead of the bow (upstream_state.hpp): from kUpstreamFrom to kUpstreamTo T ahead of the
+    // bow (beyond the bow wave's run-up, within the surge), and at least kUpstreamWallGap T from the far
+    // wall.
+    static constexpr double kUpstreamFrom = 5.0, kUpstreamTo = 25.0, kUpstreamWallGap = 3.0;
 
     TransomProbe(const TransomParams& p, const TransomLayout& layout, double h);
     void open(const std::filesystem::path& dir) override;
@@ -67,10 +63,7 @@ class TransomProbe : public Probe {
     std::unique_ptr<io::CsvWriter> csv_;
     std::ofstream matrix_;
     double nextSample_ = 0.0;
-    std::vector<std::vector<double>> window_;
-    std::vector<double> windowWetted_;
-    std::vector<double> windowBottomGap_;    // per window sample: mean gap under the bottom [m]
-    std::vector<double> windowBottomWetted_; // per window sample: share of the bottom wetted [-]
+    WindowSamples window_;
     TransomResults results_;
 };
 

@@ -1,0 +1,112 @@
+// A finished transom run read back from its folder (sph_transom_window): over the run's own window the
+// statistics recomputed from eta.csv are the probe's; other windows take their own samples; a window
+// past the run's end, or a folder that is not a run, is refused with the reason.
+#include "cases/run/run_case.hpp"
+#include "cases/transom/rewindow.hpp"
+#include "cases/transom/transom.hpp"
+#include "cases/transom/transom_probe.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+using namespace sph;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A transom run of a few hundred steps whose window holds about 30 samples (the wave is not developed:
+// the statistics only have to agree).
+struct ShortRun {
+    fs::path dir = fs::temp_directory_path() / "sph_omp_rewindow";
+    cases::TransomResults results;
+    ShortRun() {
+        cases::TransomParams p;
+        p.resolution = 2.0;
+        p.rampTime = 0.0;
+        p.developLengths = 0.02;
+        p.windowLengths = 0.04;
+        p.sampleInterval = 0.05;
+        p.outputInterval = 1.0;
+        cases::CaseSetup setup = cases::makeTransomSetup(p, cases::RunOverrides{}, "transom");
+        fs::remove_all(dir);
+        std::ostringstream log;
+        cases::runCase(setup, dir, log);
+        results = dynamic_cast<cases::TransomProbe&>(*setup.probes.front()).results();
+    }
+};
+
+const ShortRun& shortRun() {
+    static const ShortRun run;
+    return run;
+}
+
+// Equal up to eta.csv's 10 significant digits.
+void expectClose(double a, double b, const char* what) {
+    if (std::isnan(a) || std::isnan(b)) {
+        EXPECT_EQ(std::isnan(a), std::isnan(b)) << what;
+        return;
+    }
+    EXPECT_NEAR(a, b, 1e-8 * (1.0 + std::abs(b))) << what;
+}
+
+} // namespace
+
+TEST(Rewindow, RunsOwnWindowGivesTheProbesStatistics) {
+    const ShortRun& r = shortRun();
+    const cases::RecordedTransomRun run = cases::readTransomRun(r.dir);
+    EXPECT_NEAR(run.developOfRun(), 0.02, 1e-9);
+    EXPECT_NEAR(run.windowOfRun(), 0.04, 1e-9);
+    const cases::WindowStatistics w = cases::statisticsOver(run, run.startAfter(0.02), run.windowEnd);
+    ASSERT_GT(r.results.windowSamples, 20);
+    EXPECT_EQ(w.windowSamples, r.results.windowSamples);
+    ASSERT_EQ(w.profile.mean.size(), r.results.profile.mean.size());
+    for (size_t k = 0; k < w.profile.mean.size(); ++k) {
+        expectClose(w.profile.mean[k], r.results.profile.mean[k], "mean eta");
+        expectClose(w.profile.rms[k], r.results.profile.rms[k], "RMS eta");
+    }
+    EXPECT_EQ(w.crests.found, r.results.crests.found);
+    expectClose(w.crests.a1, r.results.crests.a1, "a1");
+    expectClose(w.crests.maxRms, r.results.crests.maxRms, "max RMS");
+    expectClose(w.halves.first.a1, r.results.halves.first.a1, "a1 of the first half");
+    EXPECT_EQ(w.dryFraction, r.results.dryFraction);
+    expectClose(w.meanWettedHeight, r.results.meanWettedHeight, "wetted height");
+    expectClose(w.bottomMeanGap, r.results.bottomMeanGap, "bottom gap");
+    expectClose(w.bottomWettedFraction, r.results.bottomWettedFraction, "bottom wetted");
+    expectClose(w.upstream.level, r.results.upstream.level, "upstream level");
+    expectClose(w.upstream.speed, r.results.upstream.speed, "upstream speed");
+    EXPECT_GT(w.upstream.level, -0.1); // measured, not NaN: the water ahead of the bow is found
+}
+
+TEST(Rewindow, ShorterWindowTakesItsOwnSamples) {
+    const cases::RecordedTransomRun run = cases::readTransomRun(shortRun().dir);
+    const double start = run.startAfter(0.03); // the second half of the run's window
+    const cases::WindowStatistics half = cases::statisticsOver(run, start, run.windowEnd);
+    const cases::WindowStatistics all = cases::statisticsOver(run, run.windowStart, run.windowEnd);
+    EXPECT_GT(half.windowSamples, 0);
+    EXPECT_LT(half.windowSamples, all.windowSamples);
+    const cases::WindowStatistics early =
+        cases::statisticsOver(run, run.startAfter(0.0), run.startAfter(0.02));
+    EXPECT_GT(early.windowSamples, 0); // before the run's window: samples the probe did not average
+}
+
+TEST(Rewindow, WindowPastTheEndOrNoRunIsRefused) {
+    const cases::RecordedTransomRun run = cases::readTransomRun(shortRun().dir);
+    try {
+        cases::statisticsOver(run, run.startAfter(0.03), run.startAfter(0.07));
+        FAIL() << "a window past the run's end";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("after the run's end"), std::string::npos) << e.what();
+    }
+    const fs::path empty = fs::temp_directory_path() / "sph_omp_rewindow_empty";
+    fs::create_directories(empty);
+    try {
+        cases::readTransomRun(empty);
+        FAIL() << "a folder without a run";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("metrics.csv"), std::string::npos) << e.what();
+    }
+}
