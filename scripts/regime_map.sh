@@ -3,8 +3,11 @@
 # `transom` at Fn_T = 1.5, 1.75, 2, 2.25, 2.5, 2.75 and 3, two side by side on one thread each, and writes
 #   OUT/regime_map.csv   one row per Fn_T: the dry fraction, the mean wetted height / T, a1 / T and
 #                        lambda / lambda0 (each with its window halves), the bottom's wetted share and
-#                        mean gap, the run's particles, steps and wall time
-#   OUT/regime_map.png   the dry fraction, the mean wetted height, a1 / T and lambda / lambda0 against Fn_T
+#                        mean gap, the water's level ahead of the bow and the draft Froude number the body
+#                        meets there (the closed tank's surge, cases/transom/README.md), the run's
+#                        particles, steps and wall time
+#   OUT/regime_map.png   the dry fraction, the mean wetted height, a1 / T and lambda / lambda0 against Fn_T,
+#                        the first two also against the Froude number the body meets
 #
 #   bash scripts/regime_map.sh [--exe PATH] [--froude "1.5 2 ..."] [--plot-only] [OUT] [-- RUN OPTIONS]
 #
@@ -35,7 +38,7 @@ mkdir -p "$out"
 csv="$out/regime_map.csv"
 columns=(dry_fraction mean_wetted_height_over_T a1_over_T a1_first_half_over_T a1_second_half_over_T
     lambda_over_lambda0 lambda_first_half_over_lambda0 lambda_second_half_over_lambda0
-    bottom_wetted_fraction bottom_mean_gap_over_T max_fluid_in_body)
+    bottom_wetted_fraction bottom_mean_gap_over_T max_fluid_in_body upstream_level_over_T effective_froude)
 
 metric() { awk -F, -v k="$2" '$1==k {print $2}' "$1/metrics.csv"; }
 
@@ -89,25 +92,31 @@ if ! grep -q ",ok$" "$csv"; then
 elif command -v gnuplot >/dev/null; then
     gnuplot <<GP
 set termoption noenhanced
-set terminal pngcairo size 1100,900
+set terminal pngcairo size 1100,1250
 set datafile separator ','
 set output '$out/regime_map.png'
-set multiplot layout 2,2 title 'Transom regime against Fn_T (bars: the window halves)'
+set multiplot layout 3,2 title 'Transom regime against Fn_T (bars: the window halves; open: against the Froude number the body meets)'
 set grid
 set xlabel 'Fn_T'
-set xrange [1.4:3.1]
-set key off
+set key top left
+ok(v) = strcol(18) eq 'ok' ? v : 1/0
 set ylabel 'transom dry fraction'
 set yrange [0:1]
-plot '$csv' using 1:(strcol(16) eq 'ok' ? \$2 : 1/0) with linespoints pt 7
+plot '$csv' using 1:(ok(\$2)) with linespoints pt 7 title 'towing speed', '' using (ok(\$14)):2 with points pt 6 title 'met'
 set ylabel 'mean wetted height / T'
 set yrange [0:*]
-plot '$csv' using 1:(strcol(16) eq 'ok' ? \$3 : 1/0) with linespoints pt 7
+plot '$csv' using 1:(ok(\$3)) with linespoints pt 7 title 'towing speed', '' using (ok(\$14)):3 with points pt 6 title 'met'
+set key off
 set ylabel 'a1 / T'
 set yrange [*:*]
-plot '$csv' using 1:(strcol(16) eq 'ok' ? \$4 : 1/0):5:6 with yerrorbars pt 7, '' using 1:4 with lines
+plot '$csv' using 1:(ok(\$4)):5:6 with yerrorbars pt 7, '' using 1:(ok(\$4)) with lines
 set ylabel 'lambda / lambda0'
-plot '$csv' using 1:(strcol(16) eq 'ok' ? \$7 : 1/0):8:9 with yerrorbars pt 7, '' using 1:7 with lines
+plot '$csv' using 1:(ok(\$7)):8:9 with yerrorbars pt 7, '' using 1:(ok(\$7)) with lines
+set ylabel 'Fn_T met ahead of the bow'
+set yrange [0:*]
+plot '$csv' using 1:(ok(\$14)) with linespoints pt 7, x with lines dt 2
+set ylabel 'level ahead of the bow / T'
+plot '$csv' using 1:(ok(\$13)) with linespoints pt 7
 unset multiplot
 GP
     echo "regime_map: $csv, $out/regime_map.png"
