@@ -16,8 +16,8 @@ constexpr double kResolution = 3.0;
 
 } // namespace
 
-// The bounds of tests/transom_validation.hpp at both Froude numbers, and the transom drier at
-// Fn_T = 2.5 than at 2.
+// The bounds of tests/transom_validation.hpp at both Froude numbers, the transom drier at Fn_T = 2.5
+// than at 2, and the Froude number the body meets (fails today: the closed tank's surge).
 TEST(TransomValidation, Froude2And25AgainstPhysicalBounds) {
     TransomRun fn2, fn25;
     std::thread a([&] { fn2 = sph::test::runTransom(2.0, kResolution); });
@@ -29,6 +29,8 @@ TEST(TransomValidation, Froude2And25AgainstPhysicalBounds) {
     sph::test::expectWaterOnTheBottom(fn2, true);
     sph::test::expectWaterOnTheBottom(fn25, true);
     EXPECT_GT(fn25.results.dryFraction, fn2.results.dryFraction);
+    sph::test::expectTheBodyMeetsItsFroudeNumber(fn2, 2.0);
+    sph::test::expectTheBodyMeetsItsFroudeNumber(fn25, 2.5);
 }
 
 // VALIDATION.md section 5, high Froude number: Fn_T = 3 at T/dx = 3 with 4 lambda0 of travel after the
