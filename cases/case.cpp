@@ -33,6 +33,8 @@ void checkCaseOptions(const CaseInfo& info, const RunOverrides& o) {
         throw std::invalid_argument("case '" + info.name + "' takes no --window");
     if (o.develop && !info.takesWindow)
         throw std::invalid_argument("case '" + info.name + "' takes no --develop");
+    if (o.depth && !info.takesWindow)
+        throw std::invalid_argument("case '" + info.name + "' takes no --depth");
     if (o.paperResolution && !info.hasPaperResolution)
         throw std::invalid_argument("case '" + info.name + "' has no paper resolution");
 }

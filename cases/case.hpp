@@ -61,6 +61,7 @@ struct RunOverrides {
     std::optional<double> ramp;    // transom: speed ramp [T / U]
     std::optional<double> window;  // transom: travel during the averaging window [lambda0]
     std::optional<double> develop; // transom: travel after the ramp before the window [lambda0]
+    std::optional<double> depth;   // transom: water depth [lambda0]
 };
 
 // Something a case records while it runs (front position, wave cuts, ...), in CSV in the output folder.

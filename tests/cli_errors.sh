@@ -32,6 +32,7 @@ expect_error "--shifting-surface: must be one of dropped, tangential, got .norma
 expect_error "--scheme: must be one of case, paper, got .delta." --case dam_break --scheme delta
 expect_error "--xsph-walls: must be one of off, on, got .yes." --case dam_break --xsph-walls yes
 expect_error "--develop must be in" --case transom --develop 0.1
+expect_error "--depth must be in" --case transom --depth 0.05
 expect_error "no case" --end-time 1
 expect_error "not writable\|cannot create" --case dam_break --output /proc/sph_omp_out
 printf 'case = "dam_break"\nresolutoin = 3\n' > "$tmp/bad.toml"

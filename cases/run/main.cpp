@@ -79,6 +79,10 @@ int main(int argc, char** argv) {
                    "Transom: the body's travel after the ramp before the averaging window opens [lambda0] "
                    "(the developed wake behind the transom is about half of it; the tank grows with it); "
                    "default 6");
+    app.add_option("--depth", o.depth,
+                   "Transom: the water's depth [lambda0]; a deeper tank lowers the surge the body's drag "
+                   "pushes ahead of it (cases/transom/README.md) at proportionally more particles; "
+                   "default 1/3");
     app.add_option("--end-time", o.endTime, "Simulated time to run [s]; default: the case's");
     app.add_option("--output-interval", o.outputInterval,
                    "Simulated time between frames [s]; default: the case's");

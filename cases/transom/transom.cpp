@@ -147,6 +147,7 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     p.rampTime = checkedOption(o.ramp, "--ramp", 0.0, 200.0, p.rampTime, "T/U");
     p.windowLengths = checkedOption(o.window, "--window", 0.25, 20.0, windowLengthsOf(p), "lambda0");
     p.developLengths = checkedOption(o.develop, "--develop", 0.5, 40.0, p.developLengths, "lambda0");
+    p.depthOverLambda0 = checkedOption(o.depth, "--depth", 0.1, 3.0, p.depthOverLambda0, "lambda0");
     p.resolution = o.paperResolution ? std::sqrt(kPaperParticles / transomFluidArea(p))
                                      : resolvedResolution(o, p.resolution);
     const TransomLayout L = transomLayout(p);
@@ -212,6 +213,7 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     setup.configKeys.emplace_back("ramp", p.rampTime);
     setup.configKeys.emplace_back("window", p.windowLengths);
     setup.configKeys.emplace_back("develop", p.developLengths);
+    setup.configKeys.emplace_back("depth", p.depthOverLambda0);
 
     std::ostringstream note;
     note << std::setprecision(4) << "Fn_T = " << p.froude << ", T = " << L.T << " m, U = " << L.U
