@@ -37,9 +37,9 @@ class TransomProbe : public Probe {
   public:
     static constexpr double kDryHeight = 0.25; // dry transom: wetted height below this / T
     // The water ahead of the bow (upstream_state.hpp): from kUpstreamFrom to kUpstreamTo T ahead of the
-    // bow (beyond the bow wave's run-up, within the surge), and at least kUpstreamWallGap T from the far
-    // wall.
-    static constexpr double kUpstreamFrom = 5.0, kUpstreamTo = 25.0, kUpstreamWallGap = 3.0;
+    // bow (beyond the bow wave's near field, about its length, and within the surge), and at least
+    // kUpstreamWallGap T from the far wall.
+    static constexpr double kUpstreamFrom = 10.0, kUpstreamTo = 30.0, kUpstreamWallGap = 3.0;
 
     TransomProbe(const TransomParams& p, const TransomLayout& layout, double h);
     void open(const std::filesystem::path& dir) override;
