@@ -126,11 +126,11 @@ inline void expectWaterOnTheBottom(const TransomRun& run, bool fullCriteria) {
     EXPECT_LE(r.bottomMeanGap, 0.1);
 }
 
-// The draft Froude number the body meets (the water's level and speed 5-25 T ahead of the bow,
+// The draft Froude number the body meets (the water's level and speed 10-30 T ahead of the bow,
 // upstream_state.hpp) within 5% of the one it is towed at: the literature's regime boundaries lie 0.4-0.5
 // apart in Fn_T (Peltonen et al. 2021: wet at 1.75, critical at 2.66, dry at 3.17; steady dry flow from
 // about 2.2, Vanden-Broeck 1980), so 5% (0.1-0.125) keeps a run on its side of them. The closed tank's
-// surge fails it today (1.56 and 1.83 for 2 and 2.5 at T/dx = 3, cases/transom/README.md): the long
+// surge fails it today (1.59 and 1.92 for 2 and 2.5 at T/dx = 3, cases/transom/README.md): the long
 // validation checks it, the suite prints it.
 inline void expectTheBodyMeetsItsFroudeNumber(const TransomRun& run, double froude) {
     const cases::TransomResults& r = run.results;
