@@ -12,7 +12,6 @@ struct RateParams {
     Real alpha = 0.0;          // artificial viscosity coefficient between fluid particles [-]
     Real alphaBoundary = 0.0;  // the same against wall and body particles [-]
     Real eps = 0.0;            // XSPH coefficient [-]
-    Real xsphWallWeight = 1.0; // weight of wall and body particles in the XSPH sum: 1 (the paper's) or 0 [-]
     Vec gravity = Vec::Zero(); // body force at this time [m/s^2]
     Real repulsionD = 0.0;     // wall repulsion strength D [m^2/s^2] (solver/wall_repulsion.hpp)
     Real repulsionR0sq = 0.0;  // wall repulsion range r0^2 [m^2]

@@ -31,9 +31,12 @@ constexpr bool wallsOnlyPush(WallCoupling c) {
     return c == WallCoupling::DynamicFloored || c == WallCoupling::ExtrapolatedFloored;
 }
 
+// XSPH: off, over every neighbour (the paper's), or over the fluid neighbours only.
+enum class XsphMode { Off, WithWalls, FluidOnly };
+
 // The fluid's optional terms, each left out of the pass when off.
 struct FluidOptions {
-    bool xsph;
+    XsphMode xsph;
     bool repulsion;
     bool shifting;
     PairLoop pairLoop;
@@ -54,14 +57,15 @@ void symmetric(ParticleSet& ps, const NeighborSearch& nbrs, const CubicSplineKer
 // Boundary particles: continuity with the dynamic boundary; nothing with the extrapolated wall pressure,
 // whose pass sets their pressure before the rates. Fluid particles: continuity, momentum, XSPH if on,
 // the signal speed, the wall repulsion if on, and the shifting sums if on.
-template <class Viscosity, bool withXsph, bool withRepulsion, bool withShifting, WallCoupling coupling>
+template <class Viscosity, XsphMode xsph, bool withRepulsion, bool withShifting, WallCoupling coupling>
 RatesFunction ratesFor(PairLoop pairLoop) {
     constexpr bool dynamicBoundary =
         coupling == WallCoupling::DynamicFloored || coupling == WallCoupling::Dynamic;
     using BoundaryTerms = std::conditional_t<dynamicBoundary, TermList<Continuity>, TermList<>>;
     using Pressure = Momentum<Viscosity, wallsOnlyPush(coupling)>;
-    using Base = std::conditional_t<withXsph, TermList<Continuity, Pressure, Xsph, SignalSpeed>,
-                                    TermList<Continuity, Pressure, SignalSpeed>>;
+    using Base = std::conditional_t<
+        xsph == XsphMode::Off, TermList<Continuity, Pressure, SignalSpeed>,
+        TermList<Continuity, Pressure, XsphMean<xsph == XsphMode::WithWalls>, SignalSpeed>>;
     using WithRepulsion =
         std::conditional_t<withRepulsion, typename Base::template With<WallRepulsion>, Base>;
     using FluidTerms =
@@ -70,41 +74,53 @@ RatesFunction ratesFor(PairLoop pairLoop) {
                                            : &gather<FluidTerms, BoundaryTerms>;
 }
 
-template <class Viscosity, bool withXsph, bool withRepulsion, bool withShifting>
+template <class Viscosity, XsphMode xsph, bool withRepulsion, bool withShifting>
 RatesFunction ratesFor(WallCoupling coupling, PairLoop pairLoop) {
     switch (coupling) {
     case WallCoupling::DynamicFloored:
-        return ratesFor<Viscosity, withXsph, withRepulsion, withShifting, WallCoupling::DynamicFloored>(
-            pairLoop);
+        return ratesFor<Viscosity, xsph, withRepulsion, withShifting, WallCoupling::DynamicFloored>(pairLoop);
     case WallCoupling::Dynamic:
-        return ratesFor<Viscosity, withXsph, withRepulsion, withShifting, WallCoupling::Dynamic>(pairLoop);
+        return ratesFor<Viscosity, xsph, withRepulsion, withShifting, WallCoupling::Dynamic>(pairLoop);
     case WallCoupling::ExtrapolatedFloored:
-        return ratesFor<Viscosity, withXsph, withRepulsion, withShifting, WallCoupling::ExtrapolatedFloored>(
+        return ratesFor<Viscosity, xsph, withRepulsion, withShifting, WallCoupling::ExtrapolatedFloored>(
             pairLoop);
     case WallCoupling::Extrapolated:
         break;
     }
-    return ratesFor<Viscosity, withXsph, withRepulsion, withShifting, WallCoupling::Extrapolated>(pairLoop);
+    return ratesFor<Viscosity, xsph, withRepulsion, withShifting, WallCoupling::Extrapolated>(pairLoop);
 }
 
-template <class Viscosity, bool withXsph, bool withRepulsion>
+template <class Viscosity, XsphMode xsph, bool withRepulsion>
 RatesFunction ratesFor(bool withShifting, WallCoupling coupling, PairLoop pairLoop) {
-    return withShifting ? ratesFor<Viscosity, withXsph, withRepulsion, true>(coupling, pairLoop)
-                        : ratesFor<Viscosity, withXsph, withRepulsion, false>(coupling, pairLoop);
+    return withShifting ? ratesFor<Viscosity, xsph, withRepulsion, true>(coupling, pairLoop)
+                        : ratesFor<Viscosity, xsph, withRepulsion, false>(coupling, pairLoop);
+}
+
+template <class Viscosity, XsphMode xsph>
+RatesFunction ratesFor(const FluidOptions& f, WallCoupling coupling) {
+    return f.repulsion ? ratesFor<Viscosity, xsph, true>(f.shifting, coupling, f.pairLoop)
+                       : ratesFor<Viscosity, xsph, false>(f.shifting, coupling, f.pairLoop);
 }
 
 template <class Viscosity> RatesFunction ratesFor(const FluidOptions& f, WallCoupling coupling) {
-    if (f.repulsion)
-        return f.xsph ? ratesFor<Viscosity, true, true>(f.shifting, coupling, f.pairLoop)
-                      : ratesFor<Viscosity, false, true>(f.shifting, coupling, f.pairLoop);
-    return f.xsph ? ratesFor<Viscosity, true, false>(f.shifting, coupling, f.pairLoop)
-                  : ratesFor<Viscosity, false, false>(f.shifting, coupling, f.pairLoop);
+    switch (f.xsph) {
+    case XsphMode::Off:
+        return ratesFor<Viscosity, XsphMode::Off>(f, coupling);
+    case XsphMode::FluidOnly:
+        return ratesFor<Viscosity, XsphMode::FluidOnly>(f, coupling);
+    case XsphMode::WithWalls:
+        break;
+    }
+    return ratesFor<Viscosity, XsphMode::WithWalls>(f, coupling);
 }
 
 } // namespace
 
 RatesFunction selectRatesFunction(const SolverSettings& s) {
-    const FluidOptions fluid{s.eps != 0.0, s.wallRepulsion != 0.0, s.shifting != 0.0, s.pairLoop};
+    const XsphMode xsph = s.eps == 0.0         ? XsphMode::Off
+                          : s.xsphAgainstWalls ? XsphMode::WithWalls
+                                               : XsphMode::FluidOnly;
+    const FluidOptions fluid{xsph, s.wallRepulsion != 0.0, s.shifting != 0.0, s.pairLoop};
     const bool dynamic = hasContinuity(s.boundary);
     const WallCoupling coupling =
         dynamic ? (s.boundaryDensityFloor ? WallCoupling::DynamicFloored : WallCoupling::Dynamic)

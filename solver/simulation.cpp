@@ -28,7 +28,6 @@ Simulation::Simulation(ParticleSet particles, const SolverSettings& settings,
     params_.alpha = settings.alpha;
     params_.alphaBoundary = settings.alpha * settings.boundaryViscosity;
     params_.eps = settings.eps;
-    params_.xsphWallWeight = settings.xsphAgainstWalls ? 1.0 : 0.0;
     params_.repulsionD = settings.wallRepulsion;
     params_.repulsionR0sq = kWallRepulsionRange * kWallRepulsionRange * settings.dx * settings.dx;
     rebuildGrid(false);
