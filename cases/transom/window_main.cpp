@@ -58,18 +58,19 @@ int main(int argc, char** argv) {
         const RecordedTransomRun run = sph::cases::readTransomRun(dir);
         if (develops.empty()) develops.push_back(run.developOfRun());
         if (window == 0.0) window = run.windowOfRun();
-        std::cout << std::setprecision(6)
-                  << "develop_over_lambda0,window_over_lambda0,window_start_s,window_end_s,samples,"
-                     "crests_found,a1_over_T,a1_first_half_over_T,a1_second_half_over_T,xi1_over_lambda0,"
-                     "a2_over_T,xi2_over_lambda0,trough_over_T,lambda_over_lambda0,"
-                     "lambda_first_half_over_lambda0,lambda_second_half_over_lambda0,max_rms_over_T,"
-                     "xi_max_rms_over_T,dry_fraction,mean_wetted_height_over_T,bottom_wetted_fraction,"
-                     "bottom_mean_gap_over_T,upstream_level_over_T,upstream_speed_over_U,effective_froude\n";
+        std::ostringstream table; // printed whole once every window has been computed
+        table << std::setprecision(6)
+              << "develop_over_lambda0,window_over_lambda0,window_start_s,window_end_s,samples,"
+                 "crests_found,a1_over_T,a1_first_half_over_T,a1_second_half_over_T,xi1_over_lambda0,"
+                 "a2_over_T,xi2_over_lambda0,trough_over_T,lambda_over_lambda0,"
+                 "lambda_first_half_over_lambda0,lambda_second_half_over_lambda0,max_rms_over_T,"
+                 "xi_max_rms_over_T,dry_fraction,mean_wetted_height_over_T,bottom_wetted_fraction,"
+                 "bottom_mean_gap_over_T,upstream_level_over_T,upstream_speed_over_U,effective_froude\n";
         for (double develop : develops) {
             const double start = run.startAfter(develop);
             const double end = start + window * run.lambda0 / run.U;
             const WindowStatistics w = sph::cases::statisticsOver(run, start, end);
-            printRow(std::cout, develop, window, start, end, w, run);
+            printRow(table, develop, window, start, end, w, run);
             if (!profiles.empty()) {
                 std::ostringstream name;
                 name << profiles << develop << ".csv";
@@ -79,6 +80,7 @@ int main(int argc, char** argv) {
                         {run.xi[k] / run.lambda0, w.profile.mean[k] / run.T, w.profile.rms[k] / run.T});
             }
         }
+        std::cout << table.str();
     } catch (const std::invalid_argument& e) {
         std::cerr << "sph_transom_window: " << e.what() << '\n';
         return 2;
