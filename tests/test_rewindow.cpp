@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 using namespace sph;
 namespace fs = std::filesystem;
@@ -19,9 +20,12 @@ namespace fs = std::filesystem;
 namespace {
 
 // A transom run of a few hundred steps whose window holds about 30 samples (the wave is not developed:
-// the statistics only have to agree).
+// the statistics only have to agree). CTest runs each test in its own process, side by side, so each
+// writes its own folder, named after the test.
 struct ShortRun {
-    fs::path dir = fs::temp_directory_path() / "sph_omp_rewindow";
+    fs::path dir =
+        fs::temp_directory_path() /
+        (std::string("sph_omp_rewindow_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     cases::TransomResults results;
     ShortRun() {
         cases::TransomParams p;
