@@ -5,6 +5,7 @@
 #include "io/vtu_writer.hpp"
 #include "solver/boundary_motion.hpp"
 #include "solver/health.hpp"
+#include "solver/open_channel.hpp"
 #include "solver/particles.hpp"
 #include "solver/settings.hpp"
 
@@ -84,7 +85,8 @@ struct CaseSetup {
     ParticleSet particles;
     SolverSettings settings;
     std::optional<PrescribedMotion> motion;
-    double resolution = 0.0; // particles across the reference length [-]
+    std::optional<OpenChannel> channel; // an open channel's ends (solver/open_channel.hpp), if any
+    double resolution = 0.0;            // particles across the reference length [-]
     Scheme scheme = Scheme::Case;
     double referenceSpeed = 0.0; // the speed c0 is a multiple of [m/s]
     double endTime = 0.0;        // [s]

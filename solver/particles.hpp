@@ -67,9 +67,17 @@ struct ParticleSet {
     void resize(int n);
     // Appends one particle with the given state; the other fields are zero.
     void add(const Vec& position, const Vec& velocity, Real density, Real mass, ParticleType t);
-    // Gathers every field with a role in `roles` through perm (new index k takes old perm[k]).
+    // Gathers every field with a role in `roles` through perm (new index k takes old perm[k]); a perm
+    // shorter than the set drops the particles it does not name.
     void reorder(const std::vector<int>& perm, bool carryStepStart);
+    // Integrated by the fluid's equations.
     bool isFluid(int i) const { return type[i] == ParticleType::Fluid; }
+    // Fluid to the pair sums of its neighbours: fluid or an open boundary's buffer.
+    bool actsAsFluid(int i) const {
+        return type[i] == ParticleType::Fluid || type[i] == ParticleType::Buffer;
+    }
+    // A wall or a (moving) body: what the wall terms and the wall pressure treat as boundary.
+    bool isWallOrBody(int i) const { return type[i] == ParticleType::Wall || type[i] == ParticleType::Body; }
 };
 
 } // namespace sph

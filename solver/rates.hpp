@@ -217,7 +217,7 @@ void computeRates(ParticleSet& ps, const neighbors::CellGrid& grid, const Kernel
     const RateInputs in{ps, prm};
     const int n = ps.size();
 #pragma omp parallel for schedule(static)
-    for (int a = 0; a < n; ++a) ps.wall[a] = ps.isFluid(a) ? 0.0 : 1.0;
+    for (int a = 0; a < n; ++a) ps.wall[a] = ps.isWallOrBody(a) ? 1.0 : 0.0;
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a) {
         if (ps.isFluid(a)) {

@@ -106,7 +106,7 @@ void computeRatesSymmetric(ParticleSet& ps, const neighbors::HalfNeighborList& l
     const int n = ps.size();
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a) {
-        ps.wall[a] = ps.isFluid(a) ? 0.0 : 1.0;
+        ps.wall[a] = ps.isWallOrBody(a) ? 1.0 : 0.0;
         ps.drhodt[a] = 0.0;
         ps.dvdt[a] = Vec::Zero();
         ps.drdt[a] = Vec::Zero(); // the XSPH sum, until the end

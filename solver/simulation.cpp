@@ -19,10 +19,11 @@ constexpr Real kSkinOverH = 0.1;
 } // namespace
 
 Simulation::Simulation(ParticleSet particles, const SolverSettings& settings,
-                       std::optional<PrescribedMotion> motion, SimulationClock clock)
-    : ps_(std::move(particles)), settings_(settings), motion_(std::move(motion)), kernel_(settings.h()),
-      rates_(selectRatesFunction(settings)), skin_(kSkinOverH * settings.h()), time_(clock.time),
-      dt_(clock.dt), steps_(clock.steps) {
+                       std::optional<PrescribedMotion> motion, SimulationClock clock,
+                       std::optional<OpenChannel> channel)
+    : ps_(std::move(particles)), settings_(settings), motion_(std::move(motion)),
+      channel_(std::move(channel)), kernel_(settings.h()), rates_(selectRatesFunction(settings)),
+      skin_(kSkinOverH * settings.h()), time_(clock.time), dt_(clock.dt), steps_(clock.steps) {
     params_.h = settings.h();
     params_.eta2 = 0.01 * params_.h * params_.h;
     params_.alpha = settings.alpha;
@@ -36,8 +37,9 @@ Simulation::Simulation(ParticleSet particles, const SolverSettings& settings,
 
 Vec Simulation::gravityAt(Real t) const {
     const Real T = settings_.gravityRampTime;
-    if (T <= 0.0 || t >= T) return settings_.gravity;
-    return 0.5 * (1.0 - std::cos(M_PI * std::max(t, 0.0) / T)) * settings_.gravity;
+    const Vec frame = channel_ ? channel_->frameForce(t) : Vec::Zero();
+    if (T <= 0.0 || t >= T) return settings_.gravity + frame;
+    return 0.5 * (1.0 - std::cos(M_PI * std::max(t, 0.0) / T)) * settings_.gravity + frame;
 }
 
 void Simulation::rebuildGrid(bool carryStepStart) {
@@ -65,6 +67,7 @@ void Simulation::ensureGrid() {
 void Simulation::updateDerived(Real t) {
     const PhaseTimer timer(profile_.derived);
     if (motion_) applyBodyVelocity(*motion_, t, ps_);
+    if (channel_) channel_->applyStreamVelocity(ps_, t);
     applyEquationOfState(settings_.eos, ps_);
 }
 
@@ -103,13 +106,17 @@ void Simulation::advance(Real dt) {
         if (ps_.isFluid(a)) {
             ps_.rho[a] = ps_.rhoStart[a] + dt * ps_.drhodt[a];
             ps_.v[a] = ps_.vStart[a] + dt * ps_.dvdt[a];
-        } else if (dynamic) {
+        } else if (dynamic && ps_.isWallOrBody(a)) {
             ps_.rho[a] = std::max(ps_.rhoStart[a] + dt * ps_.drhodt[a], rhoFloor);
-        } // else: the extrapolated wall keeps the density of its latest extrapolation
+        } // else: a buffer's density is fixed; the extrapolated wall keeps its latest extrapolation's
     }
 }
 
 void Simulation::step() {
+    if (channel_) {
+        const PhaseTimer timer(profile_.integration);
+        channel_->exchange(ps_, time_);
+    }
     rebuildGrid(false);
     updateDerived(time_);
     saveStepStart();
@@ -126,6 +133,10 @@ void Simulation::step() {
     updateDerived(time_ + 0.5 * dt);
     evaluateRates(time_ + 0.5 * dt);
     advance(dt);
+    if (channel_) {
+        const PhaseTimer timer(profile_.integration);
+        channel_->damp(ps_, time_ + dt, dt);
+    }
     if (settings_.shifting > 0.0) {
         ensureGrid();
         const PhaseTimer timer(profile_.integration);

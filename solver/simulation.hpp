@@ -5,6 +5,7 @@
 #include "neighbors/half_list.hpp"
 #include "solver/boundary_motion.hpp"
 #include "solver/kernel.hpp"
+#include "solver/open_channel.hpp"
 #include "solver/particles.hpp"
 #include "solver/scheme.hpp"
 #include "solver/settings.hpp"
@@ -25,7 +26,8 @@ struct SimulationClock {
 class Simulation {
   public:
     Simulation(ParticleSet particles, const SolverSettings& settings,
-               std::optional<PrescribedMotion> motion = std::nullopt, SimulationClock clock = {});
+               std::optional<PrescribedMotion> motion = std::nullopt, SimulationClock clock = {},
+               std::optional<OpenChannel> channel = std::nullopt);
 
     // Advances one time step (paper eqs. 13-15, the SPHysics predictor-corrector):
     //  1. rebuild the cell grid and reorder every field; save the state at t^n;
@@ -36,6 +38,9 @@ class Simulation {
     // extrapolated wall pressure its pass sets their pressure before each rates pass), and positions from
     // their prescribed velocity (walls: zero). The grid's cells are padded by a skin, and it is
     // rebuilt inside the step only when particles have moved more than half the skin.
+    // In an open channel (solver/open_channel.hpp) particles enter and leave at the step's start, buffer
+    // particles move at the stream's velocity with their density fixed, and the damping zone relaxes the
+    // fluid's velocity after the corrector.
     void step();
 
     const ParticleSet& particles() const { return ps_; }
@@ -51,7 +56,8 @@ class Simulation {
     // Seconds per phase of the steps so far (and of evaluateRates calls).
     const StepProfile& profile() const { return profile_; }
 
-    // Gravity at time t, with the settings' ramp.
+    // The body force per unit mass at time t: gravity with the settings' ramp, plus an open channel's
+    // frame force.
     Vec gravityAt(Real t) const;
     // Rates of the current state at the current time (used by the first step and by tests).
     void evaluateRates(Real t);
@@ -66,6 +72,7 @@ class Simulation {
     ParticleSet ps_;
     SolverSettings settings_;
     std::optional<PrescribedMotion> motion_;
+    std::optional<OpenChannel> channel_;
     CubicSplineKernel kernel_;
     RatesFunction rates_;
     RateParams params_;

@@ -21,7 +21,7 @@ FluidSums fluidSums(const ParticleSet& ps, const neighbors::CellGrid& grid, cons
     FluidSums s;
     grid.forEachNeighborRange(grid.cellOf(w), [&](int begin, int end) {
         for (int f = begin; f < end; ++f) {
-            if (!ps.isFluid(f)) continue;
+            if (!ps.actsAsFluid(f)) continue;
             const Vec rwf = rw - ps.r[f];
             const Real r2 = rwf.squaredNorm();
             if (r2 >= support2) continue;
@@ -53,7 +53,7 @@ void extrapolateWallPressure(ParticleSet& ps, const neighbors::CellGrid& grid,
     const Real lowest = std::max(pMin, -0.5 * eos.stiffness());
 #pragma omp parallel for schedule(static)
     for (int w = 0; w < n; ++w) {
-        if (ps.isFluid(w)) continue;
+        if (!ps.isWallOrBody(w)) continue;
         const FluidSums s = fluidSums(ps, grid, kernel, w);
         const Vec a = ps.type[w] == ParticleType::Body ? bodyAcceleration : Vec::Zero();
         const Real p = s.W > 0.0 ? std::max((s.pW + (gravity - a).dot(s.rhoRW)) / s.W, lowest) : 0.0;
@@ -67,7 +67,7 @@ void raiseWallPressureToExtrapolated(ParticleSet& ps, const neighbors::CellGrid&
     const int n = ps.size();
 #pragma omp parallel for schedule(static)
     for (int w = 0; w < n; ++w) {
-        if (ps.isFluid(w)) continue;
+        if (!ps.isWallOrBody(w)) continue;
         const FluidSums s = fluidSums(ps, grid, kernel, w);
         if (s.W == 0.0) continue;
         const Vec a = ps.type[w] == ParticleType::Body ? bodyAcceleration : Vec::Zero();

@@ -281,7 +281,7 @@ RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std
     ResumedRun resumed;
     RunOutputs outputs = openOutputs(setup, outputDir, config, control.resume, resumed);
     Simulation sim(control.resume ? std::move(resumed.particles) : std::move(setup.particles), setup.settings,
-                   setup.motion, resumed.clock);
+                   setup.motion, resumed.clock, setup.channel);
     logStart(log, setup, sim, outputDir, control.resume ? &resumed.loop : nullptr);
     const LoopState end = TimeLoop(setup, sim, outputs, resumed.loop, outputDir, config).run(control, log);
     std::error_code ec;

@@ -1,0 +1,91 @@
+// The open channel's exchange of particles at its ends, its damping zone and its frame force
+// (solver/open_channel.hpp).
+#include "solver/open_channel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace sph {
+
+Vec OpenChannel::frameForce(Real t) const {
+    constexpr Real d = 1e-6;
+    return (stream(t + d) - stream(t - d)) / (2.0 * d);
+}
+
+void OpenChannel::exchange(ParticleSet& ps, Real t) const {
+    const int n = ps.size();
+    const Vec u = stream(t);
+    const Real middle = 0.5 * (inflowX + outflowX); // inflow buffer upstream of it, outflow downstream
+    std::vector<int> keep;
+    std::vector<int> entered; // inflow buffer particles that became fluid: each leaves a copy behind
+    keep.reserve(n);
+    std::int32_t lastId = 0;
+    for (int a = 0; a < n; ++a) {
+        lastId = std::max(lastId, ps.id[a]);
+        Vec& r = ps.r[a];
+        switch (ps.type[a]) {
+        case ParticleType::Body:
+            if (r.x() < beltStart) r.x() += beltLength;
+            break;
+        case ParticleType::Buffer:
+            if (r.x() > middle && r.x() < inflowX) {
+                ps.type[a] = ParticleType::Fluid;
+                entered.push_back(a);
+            } else if (r.x() < middle && r.x() < outflowX - bufferWidth) {
+                continue; // out of the channel: dropped
+            }
+            break;
+        case ParticleType::Fluid:
+            if (r.x() < outflowX) {
+                ps.type[a] = ParticleType::Buffer;
+                ps.v[a] = u;
+            }
+            break;
+        default:
+            break;
+        }
+        keep.push_back(a);
+    }
+    const int dropped = n - static_cast<int>(keep.size());
+    if (!entered.empty()) {
+        const int added = static_cast<int>(entered.size());
+        ps.resize(n + added);
+        ParticleSet::forEachField(ps, [&](std::string_view, FieldRole, auto& field) {
+            for (int k = 0; k < added; ++k) field[n + k] = field[entered[k]];
+        });
+        for (int k = 0; k < added; ++k) {
+            ps.r[n + k].x() += bufferWidth;
+            ps.type[n + k] = ParticleType::Buffer;
+            ps.id[n + k] = ++lastId;
+            keep.push_back(n + k);
+        }
+    }
+    if (dropped > 0) {
+        ps.reorder(keep, false);
+        ps.resize(static_cast<int>(keep.size())); // the fields a reorder does not carry
+    }
+}
+
+void OpenChannel::applyStreamVelocity(ParticleSet& ps, Real t) const {
+    const Vec u = stream(t);
+    const int n = ps.size();
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a)
+        if (ps.type[a] == ParticleType::Buffer) ps.v[a] = u;
+}
+
+void OpenChannel::damp(ParticleSet& ps, Real t, Real dt) const {
+    const Vec u = stream(t);
+    const Real length = dampingEnd - outflowX;
+    const int n = ps.size();
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) {
+        const Real x = ps.r[a].x();
+        if (!ps.isFluid(a) || x >= dampingEnd || x < outflowX) continue;
+        const Real s = (dampingEnd - x) / length;
+        ps.v[a] = u + std::exp(-dampingRate * s * s * dt) * (ps.v[a] - u);
+    }
+}
+
+} // namespace sph

@@ -1,0 +1,52 @@
+// An open channel in the frame of a body at rest: the water flows in -x, enters through an inflow buffer
+// at the upstream end, leaves through an outflow buffer behind a damping zone at the downstream end, and
+// the bottom runs with it as a belt.
+//
+//   outflow buffer | damping zone |        fluid (the body in it)        | inflow buffer
+//   [outflowX - W, outflowX]  [outflowX, dampingEnd]            ...       [inflowX, inflowX + W]
+//
+// - The inflow buffer holds the undisturbed water: particles on the dx lattice at the still level, with
+//   hydrostatic density (fixed) and the stream's velocity. One that crosses inflowX becomes fluid, and a
+//   copy of it W further upstream takes its place, so the buffer stays a whole lattice and fixes the
+//   level and speed of the water that enters.
+// - A fluid particle that crosses outflowX joins the outflow buffer: its density is frozen and it moves
+//   at the stream's velocity until it leaves the buffer at outflowX - W, where it is dropped. The buffer
+//   gives the fluid beside it a full kernel support. Over the damping zone the fluid's velocity is relaxed
+//   toward the stream's, so that the wake's waves are absorbed before they reach the buffer. The level
+//   there settles where the outflow carries the inflow's volume.
+// - The bottom's particles (type Body, moved by the case's PrescribedMotion at the stream's velocity) are
+//   a belt: one that passes beltStart moves forward by beltLength.
+// - The frame is the body's: while the stream speeds up, the fluid feels the frame's force d stream / dt.
+// Particles are dropped and added in index order at the start of a step, so a run is the same at any
+// thread count, and a checkpoint (which stores the particles) resumes it exactly.
+#pragma once
+
+#include "solver/particles.hpp"
+
+#include <functional>
+
+namespace sph {
+
+struct OpenChannel {
+    std::function<Vec(Real)> stream; // velocity of the undisturbed water in this frame at time t [m/s]
+    Real inflowX = 0.0;              // upstream end of the fluid [m]
+    Real outflowX = 0.0;             // downstream end of the fluid [m]
+    Real bufferWidth = 0.0;          // W, a whole number of dx, at least the kernel's support [m]
+    Real dampingEnd = 0.0;           // the damping zone's upstream end (> outflowX) [m]
+    Real dampingRate = 0.0; // relaxation rate at outflowX, falling as distance^2 to 0 at dampingEnd [1/s]
+    Real beltStart = 0.0;   // a bottom particle downstream of this ... [m]
+    Real beltLength = 0.0;  // ... moves this far upstream (a whole number of dx) [m]
+
+    // The frame's force per unit mass at time t: d stream / dt by a central difference [m/s^2].
+    Vec frameForce(Real t) const;
+    // Inflow buffer particles that crossed inflowX become fluid (and their copies W upstream, buffer);
+    // fluid that crossed outflowX becomes outflow buffer at the stream's velocity; buffer particles past
+    // outflowX - W are dropped; belt particles past beltStart move forward.
+    void exchange(ParticleSet& ps, Real t) const;
+    // Sets every buffer particle's velocity to stream(t).
+    void applyStreamVelocity(ParticleSet& ps, Real t) const;
+    // Relaxes the fluid's velocity toward stream(t) over the damping zone for a step of dt.
+    void damp(ParticleSet& ps, Real t, Real dt) const;
+};
+
+} // namespace sph

@@ -1,0 +1,172 @@
+// Unit tests of the open channel (solver/open_channel.hpp): the exchange of particles at its ends, a
+// uniform stream through an empty channel (exact: it stays uniform, at its level, speed and hydrostatic
+// pressure), and the same particles at 1 and 2 threads.
+#include "cases/geometry.hpp"
+#include "solver/open_channel.hpp"
+#include "solver/simulation.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <set>
+
+using namespace sph;
+
+namespace {
+
+// A channel of depth d with fluid on x in [0, length], buffers of 3 dx at both ends, a damping zone of
+// 1 m, the belt 3 dx beyond each buffer; the stream ramps to (-U, 0) over rampTime.
+struct ChannelCase {
+    Real dx = 0.04, depth = 0.4, length = 4.0, U = 1.0, rampTime = 0.5;
+    ParticleSet particles;
+    SolverSettings settings;
+    OpenChannel channel;
+
+    ChannelCase() {
+        const Real W = cases::kWallLayers * dx;
+        settings.dx = dx;
+        settings.eos.c0 = 10.0 * std::sqrt(9.81 * depth);
+        settings.boundary = BoundaryModel::PressureExtrapolation;
+        settings.boundaryDensityFloor = false;
+        settings.boundaryViscosity = 0.0;
+        settings.domain = {Vec(-W - 8 * dx, -depth - 6 * dx), Vec(length + W + 8 * dx, 0.5)};
+        const Vec u(-U, 0.0);
+        const Real tRamp = rampTime;
+        channel.stream = [u, tRamp](Real t) { return rampedVelocity(u, tRamp, t); };
+        channel.inflowX = length;
+        channel.outflowX = 0.0;
+        channel.bufferWidth = W;
+        channel.dampingEnd = 1.0;
+        channel.dampingRate = 15.0 * U / 1.0;
+        channel.beltStart = -W - 3 * dx;
+        channel.beltLength = length + 2 * W + 6 * dx;
+        const TaitEos eos = settings.eos;
+        auto rhoAt = [&](Real y) { return cases::hydrostaticDensity(eos, 9.81, 0.0, y); };
+        cases::addFluidBlock(particles, Vec(-W, -depth), Vec(length + W, 0.0), dx, rhoAt);
+        for (int a = 0; a < particles.size(); ++a)
+            if (particles.r[a].x() < 0.0 || particles.r[a].x() > length)
+                particles.type[a] = ParticleType::Buffer;
+        cases::addBoundaryBlock(particles, Vec(channel.beltStart, -depth - W),
+                                Vec(channel.beltStart + channel.beltLength, -depth), dx, ParticleType::Body,
+                                rhoAt);
+        for (int a = 0; a < particles.size(); ++a) particles.id[a] = a;
+    }
+
+    Simulation simulation() const {
+        return Simulation(particles, settings, PrescribedMotion{channel.stream}, {}, channel);
+    }
+};
+
+ParticleSet runChannel(int threads, int steps) {
+    omp_set_num_threads(threads);
+    Simulation sim = ChannelCase().simulation();
+    for (int k = 0; k < steps; ++k) sim.step();
+    return sim.particles();
+}
+
+} // namespace
+
+TEST(OpenChannel, ExchangeKeepsTheBufferWholeAndDropsWhatLeaves) {
+    OpenChannel c;
+    c.stream = [](Real) { return Vec(-2.0, 0.0); };
+    c.inflowX = 10.0;
+    c.outflowX = 0.0;
+    c.bufferWidth = 0.3;
+    c.beltStart = -0.5;
+    c.beltLength = 11.0;
+    ParticleSet ps;
+    ps.add(Vec(9.99, -0.05), Vec(-1.0, 0.0), 1001.0, 0.01, ParticleType::Buffer); // crossed inflowX
+    ps.add(Vec(10.2, -0.05), Vec(-1.0, 0.0), 1001.0, 0.01, ParticleType::Buffer); // still in the buffer
+    ps.add(Vec(-0.01, -0.1), Vec(-1.5, 0.2), 1002.0, 0.01, ParticleType::Fluid);  // crossed outflowX
+    ps.add(Vec(-0.31, -0.1), Vec(-2.0, 0.0), 1002.0, 0.01, ParticleType::Buffer); // past the outflow buffer
+    ps.add(Vec(-0.51, -0.6), Vec(-2.0, 0.0), 1003.0, 0.01, ParticleType::Body);   // past the belt's start
+    ps.add(Vec(5.0, -0.1), Vec(-2.0, 0.0), 1000.0, 0.01, ParticleType::Fluid);    // in the channel
+    c.exchange(ps, 0.0);
+    ASSERT_EQ(ps.size(), 6); // one dropped, one added
+    std::set<int> ids(ps.id.begin(), ps.id.end());
+    EXPECT_EQ(ids.size(), 6u) << "ids stay unique";
+    EXPECT_EQ(ids.count(3), 0u) << "the particle past the outflow buffer is dropped";
+    auto withId = [&](int id) {
+        for (int a = 0; a < ps.size(); ++a)
+            if (ps.id[a] == id) return a;
+        return -1;
+    };
+    const int entered = withId(0), copy = withId(6), leaving = withId(2), belt = withId(4);
+    ASSERT_GE(entered, 0);
+    ASSERT_GE(copy, 0) << "the copy takes the next id";
+    EXPECT_EQ(ps.type[entered], ParticleType::Fluid);
+    EXPECT_EQ(ps.type[copy], ParticleType::Buffer);
+    EXPECT_NEAR(ps.r[copy].x(), 9.99 + 0.3, 1e-12);
+    EXPECT_EQ(ps.r[copy].y(), -0.05);
+    EXPECT_EQ(ps.rho[copy], 1001.0);
+    EXPECT_EQ(ps.m[copy], 0.01);
+    EXPECT_EQ(ps.type[withId(1)], ParticleType::Buffer);
+    EXPECT_EQ(ps.type[leaving], ParticleType::Buffer);
+    EXPECT_EQ(ps.v[leaving], Vec(-2.0, 0.0));
+    EXPECT_EQ(ps.rho[leaving], 1002.0);
+    EXPECT_NEAR(ps.r[belt].x(), -0.51 + 11.0, 1e-12);
+    EXPECT_EQ(ps.type[withId(5)], ParticleType::Fluid);
+    EXPECT_EQ(ps.p.size(), ps.r.size()) << "every field has every particle";
+}
+
+TEST(OpenChannel, UniformStreamKeepsItsLevelSpeedAndPressure) {
+    // Exact: the stream stays uniform, at the still level, the speed U and hydrostatic pressure.
+    // Tolerances (proposed, VALIDATION.md section 1's): pressure and speed within 3%, the RMS vertical
+    // speed within 3% of U (the particles' own noise; one particle may reach about 5%), the level within
+    // one dx, and the fluid's particles within 3% of the start's.
+    ChannelCase c;
+    Simulation sim = c.simulation();
+    int fluidAtStart = 0;
+    for (int a = 0; a < c.particles.size(); ++a) fluidAtStart += c.particles.isFluid(a);
+    long entered = 0;
+    while (sim.time() < 3.0) sim.step(); // the water has moved 2.75 m of the channel's 4
+    const ParticleSet& ps = sim.particles();
+    int fluid = 0, inside = 0;
+    Real vx = 0.0, vy2 = 0.0, pBottom = 0.0, yBottom = 0.0;
+    int bottomCount = 0;
+    std::vector<Real> top(20, -1e9); // highest fluid particle in bins of 0.1 m over x in [1.5, 3.5]
+    for (int a = 0; a < ps.size(); ++a) {
+        if (!ps.isFluid(a)) continue;
+        ++fluid;
+        entered += ps.id[a] >= c.particles.size();
+        const Real x = ps.r[a].x();
+        if (x < 1.5 || x >= 3.5) continue;
+        ++inside;
+        vx += ps.v[a].x();
+        vy2 += ps.v[a].y() * ps.v[a].y();
+        const int bin = static_cast<int>((x - 1.5) / 0.1);
+        top[bin] = std::max(top[bin], ps.r[a].y());
+        if (ps.r[a].y() < -c.depth + 3.0 * c.dx && ps.r[a].y() > -c.depth + 2.0 * c.dx) {
+            pBottom += ps.p[a];
+            yBottom += ps.r[a].y();
+            ++bottomCount;
+        }
+    }
+    ASSERT_GT(inside, 0);
+    EXPECT_GT(entered, 0.5 * c.depth / c.dx * 2.0 / c.dx) << "the inflow fed the channel";
+    EXPECT_NEAR(vx / inside, -c.U, 0.03 * c.U);
+    EXPECT_LT(std::sqrt(vy2 / inside), 0.03 * c.U);
+    for (Real y : top) EXPECT_NEAR(y, -0.5 * c.dx, c.dx);
+    ASSERT_GT(bottomCount, 0);
+    const Real yMean = yBottom / bottomCount;
+    const Real pExact = 1000.0 * 9.81 * (0.0 - yMean);
+    EXPECT_NEAR(pBottom / bottomCount, pExact, 0.03 * pExact);
+    EXPECT_NEAR(fluid, fluidAtStart, 0.03 * fluidAtStart);
+}
+
+TEST(OpenChannel, OneAndTwoThreadsGiveBitwiseIdenticalParticles) {
+    // 1,500 steps: the inflow has added particles and the outflow dropped some.
+    const ParticleSet one = runChannel(1, 1500);
+    const ParticleSet two = runChannel(2, 1500);
+    omp_set_num_threads(2);
+    ASSERT_EQ(one.size(), two.size());
+    ASSERT_EQ(one.id, two.id);
+    EXPECT_EQ(std::memcmp(one.r.data(), two.r.data(), one.r.size() * sizeof(Vec)), 0);
+    EXPECT_EQ(std::memcmp(one.v.data(), two.v.data(), one.v.size() * sizeof(Vec)), 0);
+    EXPECT_EQ(std::memcmp(one.rho.data(), two.rho.data(), one.rho.size() * sizeof(Real)), 0);
+    const int start = ChannelCase().particles.size();
+    EXPECT_GT(*std::max_element(one.id.begin(), one.id.end()), start) << "particles entered";
+}
