@@ -35,6 +35,7 @@ void checkCaseOptions(const CaseInfo& info, const RunOverrides& o) {
         throw std::invalid_argument("case '" + info.name + "' takes no --develop");
     if (o.depth && !info.takesWindow)
         throw std::invalid_argument("case '" + info.name + "' takes no --depth");
+    if (o.tank && !info.takesWindow) throw std::invalid_argument("case '" + info.name + "' takes no --tank");
     if (o.paperResolution && !info.hasPaperResolution)
         throw std::invalid_argument("case '" + info.name + "' has no paper resolution");
 }
@@ -50,6 +51,14 @@ std::string toString(Scheme s) {
 
 std::map<std::string, Scheme> schemesByName() {
     return {{toString(Scheme::Case), Scheme::Case}, {toString(Scheme::Paper), Scheme::Paper}};
+}
+
+std::string toString(Tank t) {
+    return t == Tank::Channel ? "channel" : "towed";
+}
+
+std::map<std::string, Tank> tanksByName() {
+    return {{toString(Tank::Towed), Tank::Towed}, {toString(Tank::Channel), Tank::Channel}};
 }
 
 void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {

@@ -34,6 +34,13 @@ std::string toString(Scheme s);
 // Every scheme by its toString name, for the command line.
 std::map<std::string, Scheme> schemesByName();
 
+// Where the transom runs: towed through a closed tank of still water, or at rest in an open channel whose
+// inflow fixes the water's level and speed upstream (solver/open_channel.hpp; cases/transom/README.md).
+enum class Tank { Towed, Channel };
+std::string toString(Tank t);
+// Every tank by its toString name, for the command line.
+std::map<std::string, Tank> tanksByName();
+
 // The run options the user may override; an empty value keeps the case's default.
 struct RunOverrides {
     std::optional<Scheme> scheme;            // applied first, then the options below
@@ -63,6 +70,7 @@ struct RunOverrides {
     std::optional<double> window;  // transom: travel during the averaging window [lambda0]
     std::optional<double> develop; // transom: travel after the ramp before the window [lambda0]
     std::optional<double> depth;   // transom: water depth [lambda0]
+    std::optional<Tank> tank;      // transom: towed tank or open channel
 };
 
 // Something a case records while it runs (front position, wave cuts, ...), in CSV in the output folder.
@@ -98,6 +106,7 @@ struct CaseSetup {
     BodyInterior bodyInterior;      // the moving body's interior, for the health monitor (empty: none)
     // Case-specific options that reproduce the run, written to config.toml as key = value.
     std::vector<std::pair<std::string, double>> configKeys;
+    std::vector<std::pair<std::string, std::string>> configWords; // the same, for words
 };
 
 struct CaseInfo {

@@ -47,8 +47,14 @@ except AttributeError:
 fluidShow = Show(fluid, view)
 fluidShow.SetRepresentationType("Point Gaussian")
 fluidShow.GaussianRadius = 0.5 * dx
-ColorBy(fluidShow, ("POINTS", "Velocity", "Magnitude"))
-lut = GetColorTransferFunction("Velocity")
+# The open channel's velocities are the body frame's; its TankSpeed is the tank frame's, as the towed
+# tank's Velocity.
+if reader.PointData.GetArray("TankSpeed") is not None:
+    ColorBy(fluidShow, ("POINTS", "TankSpeed"))
+    lut = GetColorTransferFunction("TankSpeed")
+else:
+    ColorBy(fluidShow, ("POINTS", "Velocity", "Magnitude"))
+    lut = GetColorTransferFunction("Velocity")
 lut.ApplyPreset("Cool to Warm", True)
 U = math.sqrt(9.81 * lambda0 / (2.0 * math.pi))  # lambda0 = 2 pi U^2 / g
 lut.RescaleTransferFunction(0.0, 1.5 * U)  # a fixed range: frames and runs compare by eye

@@ -86,8 +86,9 @@ void expectResumeReproducesTheRun(const std::string& name, Make make, long step,
 
 // A short transom run whose averaging window starts at once (no ramp, no development length), sampled
 // often, so that the probe's window statistics cross the checkpoint.
-cases::CaseSetup shortTransom(double alpha = 0.02) {
+cases::CaseSetup shortTransom(double alpha = 0.02, cases::Tank tank = cases::Tank::Towed) {
     cases::TransomParams p;
+    p.tank = tank;
     p.resolution = 2.0;
     p.rampTime = 0.0;
     p.developLengths = 0.0;
@@ -118,6 +119,13 @@ void interruptAfterFiveSteps(cases::CaseSetup setup, const fs::path& dir) {
 TEST(Checkpoint, ResumedTransomRunWritesTheSameFilesAsOneRunThrough) {
     expectResumeReproducesTheRun(
         "transom", [] { return shortTransom(); }, 25);
+}
+
+// In the open channel particles enter and leave across the checkpoint (the stream starts at once: a
+// column of the inflow's enters every 38 steps, the first at step 19).
+TEST(Checkpoint, ResumedChannelRunWritesTheSameFilesAsOneRunThrough) {
+    expectResumeReproducesTheRun(
+        "channel", [] { return shortTransom(0.02, cases::Tank::Channel); }, 30);
 }
 
 // Particles are the same at any thread count, so a run may be resumed at another one.

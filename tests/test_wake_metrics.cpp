@@ -4,6 +4,7 @@
 #include "cases/transom/face_wetting.hpp"
 #include "cases/transom/free_surface.hpp"
 #include "cases/transom/transom.hpp"
+#include "cases/transom/transom_probe.hpp"
 #include "cases/transom/upstream_state.hpp"
 #include "cases/transom/wake_metrics.hpp"
 
@@ -195,6 +196,29 @@ TEST(WakeMetrics, FiniteDepthShortensTheWave) {
     EXPECT_NEAR(finiteDepthWavelength(1.0, 0.25), 0.93, 0.01);
     const double l = finiteDepthWavelength(1.0, 0.3);
     EXPECT_NEAR(l, std::tanh(2 * M_PI * 0.3 / l), 1e-12);
+}
+
+TEST(Transom, ChannelLayoutHoldsTheWakeAheadOfTheDampingZone) {
+    for (double froude : {1.5, 2.0, 2.5, 3.0}) {
+        TransomParams p;
+        p.froude = froude;
+        p.tank = Tank::Channel;
+        const TransomLayout L = transomLayout(p);
+        EXPECT_TRUE(L.channel);
+        EXPECT_EQ(L.transomX(0.0), L.transomX(L.endTime)); // the body at rest
+        EXPECT_EQ(L.frameSpeed(L.endTime), L.U);
+        // The wake's stations (3 lambda0 behind the transom) end before the damping zone.
+        EXPECT_GE(L.transomX(0.0) - p.wakeLengths * L.lambda0, L.dampingEnd);
+        EXPECT_GE(L.dampingEnd, L.lambda0 - L.dx);
+        // The probe's water ahead of the bow, 10-30 T, ends at least 3 T before the inflow.
+        EXPECT_LE(L.transomX(0.0) + (p.bodyLength + TransomProbe::kUpstreamTo) * L.T,
+                  L.tankLength - TransomProbe::kUpstreamWallGap * L.T);
+        EXPECT_GE(L.bufferWidth, 2.0 * 1.3 * L.dx); // the kernel's support
+        // Shorter than the towed tank of the same run.
+        TransomParams towed = p;
+        towed.tank = Tank::Towed;
+        EXPECT_LT(L.tankLength, 0.75 * transomLayout(towed).tankLength) << froude;
+    }
 }
 
 TEST(Transom, LayoutLeavesRoomForTheWakeAndTheBody) {

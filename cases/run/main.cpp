@@ -73,16 +73,22 @@ int main(int argc, char** argv) {
                    "default 5");
     app.add_option("--window", o.window,
                    "Transom: the body's travel during the averaging window of the wake's statistics "
-                   "[lambda0] (the tank grows with it); default 3 below Fn_T = 2.25 (an intermittently wet "
-                   "transom), else 2");
+                   "[lambda0] (the towed tank grows with it); default 3 below Fn_T = 2.25 (an intermittently "
+                   "wet transom), else 2");
     app.add_option("--develop", o.develop,
                    "Transom: the body's travel after the ramp before the averaging window opens [lambda0] "
-                   "(the developed wake behind the transom is about half of it; the tank grows with it); "
-                   "default 6");
+                   "(towed: the developed wake behind the transom is about half of it, and the tank grows "
+                   "with it); default 6 towed, 4 in the channel");
     app.add_option("--depth", o.depth,
                    "Transom: the water's depth [lambda0]; a deeper tank lowers the surge the body's drag "
                    "pushes ahead of it (cases/transom/README.md) at proportionally more particles; "
                    "default 1/3");
+    app.add_option("--tank", o.tank,
+                   "Transom: towed (the body towed through a closed tank of still water; its drag pushes a "
+                   "surge ahead of it, so it meets a lower Froude number) or channel (the body at rest in "
+                   "an open channel whose inflow fixes the water's level and speed; no surge, a shorter "
+                   "tank); default towed")
+        ->transform(sph::cases::choiceOf(sph::cases::tanksByName()));
     app.add_option("--end-time", o.endTime, "Simulated time to run [s]; default: the case's");
     app.add_option("--output-interval", o.outputInterval,
                    "Simulated time between frames [s]; default: the case's");

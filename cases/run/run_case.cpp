@@ -116,6 +116,7 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "shifting = " << num(s.shifting) << "\n";
     out << "shifting-surface = \"" << toString(s.shiftNearSurface) << "\"\n";
     for (const auto& [key, value] : setup.configKeys) out << key << " = " << num(value) << "\n";
+    for (const auto& [key, word] : setup.configWords) out << key << " = \"" << word << "\"\n";
     out << std::setprecision(6) << "# derived: dx = " << s.dx << " m, h = " << s.h()
         << " m (h/dx = " << s.hOverDx << "), rho0 = " << s.eos.rho0 << " kg/m^3, gamma = " << s.eos.gamma
         << ", c0 / reference speed = " << s.eos.c0 / setup.referenceSpeed << ", gravity ramp "

@@ -29,7 +29,7 @@ double rampDistance(double U, double tRamp, double t) {
 // it meets the bottom and the stem where it meets the vertical face are as solid as a flat wall; the
 // rest of the outline filled on the dx lattice, except the lattice points closer than 3/4 dx to a
 // layer particle (and a hole that this leaves on the vertical face at some resolutions filled).
-void addTransomBody(ParticleSet& out, const TransomParams& p, const TransomLayout& L,
+void addTransomBody(ParticleSet& out, const TransomParams& p, const TransomLayout& L, ParticleType type,
                     const std::function<Real(Real)>& rhoAt) {
     const double T = L.T;
     const double dx = L.dx;
@@ -58,7 +58,7 @@ void addTransomBody(ParticleSet& out, const TransomParams& p, const TransomLayou
     }
     ParticleSet lattice;
     addBoundaryBlock(lattice, Vec(L.transomStart, -T),
-                     Vec(L.transomStart + p.bodyLength * T, p.freeboard * T), dx, ParticleType::Body, rhoAt);
+                     Vec(L.transomStart + p.bodyLength * T, p.freeboard * T), dx, type, rhoAt);
     std::vector<Vec> body = layers;
     for (const Vec& r : lattice.r) {
         if (!inside(r)) continue;
@@ -79,14 +79,71 @@ void addTransomBody(ParticleSet& out, const TransomParams& p, const TransomLayou
         if (std::abs(r.x() - faceX) <= 0.5 * dx && r.y() > layersTop) nextAbove = std::min(nextAbove, r.y());
     if (nextAbove < 1e300 && nextAbove - layersTop > 1.2 * dx)
         body.emplace_back(faceX, 0.5 * (layersTop + nextAbove));
-    for (const Vec& r : body)
-        out.add(r, Vec::Zero(), rhoAt(r.y()), rhoAt(r.y()) * dx * dx, ParticleType::Body);
+    for (const Vec& r : body) out.add(r, Vec::Zero(), rhoAt(r.y()), rhoAt(r.y()) * dx * dx, type);
+}
+
+// The towed tank: still water from x = 0 to the far wall, the body in it, the tank's walls; the body
+// (type Body) towed with the ramp.
+void addTowedTank(CaseSetup& setup, const TransomParams& p, const TransomLayout& L, double wallTop,
+                  const std::function<Real(Real)>& rhoAt) {
+    ParticleSet fluid;
+    addFluidBlock(fluid, Vec(0, -L.depth), Vec(L.tankLength, 0), L.dx, rhoAt);
+    for (int a = 0; a < fluid.size(); ++a)
+        if (!insideTransomBody(p, L.T, fluid.r[a].x() - L.transomStart, fluid.r[a].y(), -0.25 * L.dx))
+            setup.particles.add(fluid.r[a], Vec::Zero(), fluid.rho[a], fluid.m[a], ParticleType::Fluid);
+    addTransomBody(setup.particles, p, L, ParticleType::Body, rhoAt);
+    addTankWalls(setup.particles, Vec(0, -L.depth), Vec(L.tankLength, wallTop), L.dx, rhoAt);
+    setup.motion = PrescribedMotion{[L](Real t) { return Vec(L.bodySpeed(t), 0.0); }};
+}
+
+// The open channel: the water from the outflow buffer to the inflow buffer, the body (type Wall) at
+// rest in it, the bottom a belt (type Body) that runs with the stream, -bodySpeed(t) (open_channel.hpp).
+void addOpenChannel(CaseSetup& setup, const TransomParams& p, const TransomLayout& L,
+                    const std::function<Real(Real)>& rhoAt) {
+    const double W = L.bufferWidth;
+    ParticleSet fluid;
+    addFluidBlock(fluid, Vec(-W, -L.depth), Vec(L.tankLength + W, 0), L.dx, rhoAt);
+    for (int a = 0; a < fluid.size(); ++a) {
+        const Vec& r = fluid.r[a];
+        if (insideTransomBody(p, L.T, r.x() - L.transomStart, r.y(), -0.25 * L.dx)) continue;
+        const bool buffer = r.x() < 0.0 || r.x() > L.tankLength;
+        setup.particles.add(r, Vec::Zero(), fluid.rho[a], fluid.m[a],
+                            buffer ? ParticleType::Buffer : ParticleType::Fluid);
+    }
+    addTransomBody(setup.particles, p, L, ParticleType::Wall, rhoAt);
+    const double beltStart = -W - kWallLayers * L.dx;
+    const double beltLength = L.tankLength + 2.0 * (W + kWallLayers * L.dx);
+    addBoundaryBlock(setup.particles, Vec(beltStart, -L.depth - kWallLayers * L.dx),
+                     Vec(beltStart + beltLength, -L.depth), L.dx, ParticleType::Body, rhoAt);
+    OpenChannel c;
+    c.stream = [L](Real t) { return Vec(-L.bodySpeed(t), 0.0); };
+    c.inflowX = L.tankLength;
+    c.outflowX = 0.0;
+    c.bufferWidth = W;
+    c.dampingEnd = L.dampingEnd;
+    // The deviation from the stream falls by e^-5 across the zone: the rate's integral over the
+    // stream's passage, rate L / (3 U), is 5.
+    c.dampingRate = 15.0 * L.U / L.dampingEnd;
+    c.beltStart = beltStart;
+    c.beltLength = beltLength;
+    setup.motion = PrescribedMotion{c.stream};
+    setup.channel = c;
+    // The speed in the tank's frame, for the render (the simulation's velocities are the body's frame's).
+    setup.extraFields.push_back({"TankSpeed", [L](const ParticleSet& ps, double t, float* out) {
+                                     const Vec frame(L.frameSpeed(t), 0.0);
+                                     for (int a = 0; a < ps.size(); ++a)
+                                         out[a] = static_cast<float>((ps.v[a] + frame).norm());
+                                 }});
 }
 
 } // namespace
 
 double TransomLayout::transomX(double t) const {
-    return transomStart + rampDistance(U, rampTime, std::max(t, 0.0));
+    return channel ? transomStart : transomStart + rampDistance(U, rampTime, std::max(t, 0.0));
+}
+
+double TransomLayout::bodySpeed(double t) const {
+    return rampedVelocity(Vec(U, 0.0), rampTime, t).x();
 }
 
 double windowLengthsOf(const TransomParams& p) {
@@ -102,10 +159,18 @@ TransomLayout transomLayout(const TransomParams& p) {
     L.lambda0 = 2.0 * M_PI * L.U * L.U / L.g;
     L.depth = snapToLattice(p.depthOverLambda0 * L.lambda0, L.dx);
     L.lambdaDepth = finiteDepthWavelength(L.lambda0, L.depth);
-    L.transomStart = snapToLattice(p.startGap * L.lambda0, L.dx);
     L.rampTime = p.rampTime * L.T / L.U;
     L.windowStart = L.rampTime + p.developLengths * L.lambda0 / L.U;
     L.endTime = L.windowStart + windowLengthsOf(p) * L.lambda0 / L.U;
+    L.channel = p.tank == Tank::Channel;
+    if (L.channel) {
+        L.bufferWidth = kWallLayers * L.dx; // the kernel's support, 2.6 dx
+        L.dampingEnd = snapToLattice(p.dampingLengths * L.lambda0, L.dx);
+        L.transomStart = snapToLattice(L.dampingEnd + (p.wakeLengths + 0.25) * L.lambda0, L.dx);
+        L.tankLength = snapToLattice(L.transomStart + (p.bodyLength + p.channelAhead) * L.T, L.dx);
+        return L;
+    }
+    L.transomStart = snapToLattice(p.startGap * L.lambda0, L.dx);
     const double bowAtEnd = L.transomX(L.endTime) + p.bodyLength * L.T;
     L.tankLength = snapToLattice(bowAtEnd + p.aheadGap * L.lambda0, L.dx);
     return L;
@@ -139,6 +204,10 @@ double transomFluidArea(const TransomParams& p) {
 
 CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::string& name) {
     p.froude = checkedOption(o.froude, "--froude", 0.5, 6.0, p.froude);
+    if (o.tank) {
+        p.tank = *o.tank;
+        if (p.tank == Tank::Channel) p.developLengths = p.channelDevelopLengths; // the channel's default
+    }
     if (o.draft) {
         if (!std::isfinite(*o.draft) || *o.draft <= 0.0 || *o.draft > 100.0)
             throw std::invalid_argument("--draft must be in (0, 100] m, got " + shortNumber(*o.draft));
@@ -148,7 +217,10 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     p.windowLengths = checkedOption(o.window, "--window", 0.25, 20.0, windowLengthsOf(p), "lambda0");
     p.developLengths = checkedOption(o.develop, "--develop", 0.5, 40.0, p.developLengths, "lambda0");
     p.depthOverLambda0 = checkedOption(o.depth, "--depth", 0.1, 3.0, p.depthOverLambda0, "lambda0");
-    p.resolution = o.paperResolution ? std::sqrt(kPaperParticles / transomFluidArea(p))
+    // The paper's dx is that of its 480,000 particles in the towed tank, in either tank.
+    TransomParams towed = p;
+    towed.tank = Tank::Towed;
+    p.resolution = o.paperResolution ? std::sqrt(kPaperParticles / transomFluidArea(towed))
                                      : resolvedResolution(o, p.resolution);
     const TransomLayout L = transomLayout(p);
 
@@ -163,7 +235,7 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     // section 4), the default here until 2026-12-17.
     s.alpha = o.scheme == Scheme::Paper ? 0.02 : p.alpha;
     const double wallTop = (p.freeboard + 1.0) * L.T;
-    const double margin = (kWallLayers + 2) * L.dx;
+    const double margin = (kWallLayers + 2) * L.dx + 2.0 * L.bufferWidth; // the channel's buffers and belt
     s.domain = {Vec(-margin, -L.depth - margin), Vec(L.tankLength + margin, wallTop + 3.0 * L.T)};
     setup.endTime = L.endTime;
     setup.outputInterval = p.outputInterval * L.T / L.U;
@@ -188,17 +260,10 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     const TaitEos eos = s.eos;
     const double g = L.g;
     auto rhoAt = [&](Real y) { return hydrostaticDensity(eos, g, 0.0, y); };
-    ParticleSet fluid;
-    addFluidBlock(fluid, Vec(0, -L.depth), Vec(L.tankLength, 0), L.dx, rhoAt);
-    for (int a = 0; a < fluid.size(); ++a)
-        if (!insideTransomBody(p, L.T, fluid.r[a].x() - L.transomStart, fluid.r[a].y(), -0.25 * L.dx))
-            setup.particles.add(fluid.r[a], Vec::Zero(), fluid.rho[a], fluid.m[a], ParticleType::Fluid);
-    addTransomBody(setup.particles, p, L, rhoAt);
-    addTankWalls(setup.particles, Vec(0, -L.depth), Vec(L.tankLength, wallTop), L.dx, rhoAt);
-
-    const Vec U(L.U, 0.0);
-    const double tRamp = L.rampTime;
-    setup.motion = PrescribedMotion{[U, tRamp](Real t) { return rampedVelocity(U, tRamp, t); }};
+    if (L.channel)
+        addOpenChannel(setup, p, L, rhoAt);
+    else
+        addTowedTank(setup, p, L, wallTop, rhoAt);
     setup.outputFields = {io::OutputField::Velocity, io::OutputField::Pressure, io::OutputField::Type};
     setup.extraFields.push_back({"Xi", [L](const ParticleSet& ps, double t, float* out) {
                                      const double xt = L.transomX(t);
@@ -214,14 +279,15 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     setup.configKeys.emplace_back("window", p.windowLengths);
     setup.configKeys.emplace_back("develop", p.developLengths);
     setup.configKeys.emplace_back("depth", p.depthOverLambda0);
+    setup.configWords.emplace_back("tank", toString(p.tank));
 
     std::ostringstream note;
     note << std::setprecision(4) << "Fn_T = " << p.froude << ", T = " << L.T << " m, U = " << L.U
          << " m/s, lambda0 = " << L.lambda0 / L.T << " T, finite-depth lambda = " << L.lambdaDepth / L.lambda0
          << " lambda0; body " << p.bodyLength << " T long (sloped bow " << p.bowLength << " T), freeboard "
-         << p.freeboard << " T; tank " << L.tankLength / L.T << " T x depth " << L.depth / L.T << " T; ramp "
-         << p.rampTime << " T/U; window " << L.windowStart << "-" << L.endTime
-         << " s; effective Reynolds number U T / nu = "
+         << p.freeboard << " T; " << (L.channel ? "open channel " : "towing tank ") << L.tankLength / L.T
+         << " T x depth " << L.depth / L.T << " T; ramp " << p.rampTime << " T/U; window " << L.windowStart
+         << "-" << L.endTime << " s; effective Reynolds number U T / nu = "
          << effectiveReynoldsNumber(L.U, L.T, s.h(), s.alpha, s.eos.c0);
     setup.notes.push_back(note.str());
     return setup;

@@ -2,6 +2,7 @@
 // (the paper's section 5, VALIDATION.md section 3).
 #pragma once
 
+#include "cases/case.hpp"
 #include "solver/types.hpp"
 
 #include <string>
@@ -31,6 +32,13 @@ struct TransomParams {
     double wallRepulsion = 1.0;          // Monaghan's wall repulsion strength D / (g T) [-]
     double shifting = 0.08;         // particle shifting coefficient A [-], 0 = off (cases/transom/README.md)
     double boundaryViscosity = 0.0; // factor on alpha against walls and body [-]: 0 = free-slip walls
+    Tank tank = Tank::Towed;        // towed through a closed tank, or at rest in an open channel
+    // The open channel (downstream to upstream): outflow buffer, damping zone, the wake's stations and a
+    // quarter lambda0, the body, the water ahead of the bow, inflow buffer.
+    double dampingLengths = 1.0; // channel: the damping zone / lambda0
+    double channelAhead = 36.0;  // channel: from the bow to the inflow / T (the probe's 10-30 T, 3 T clear)
+    double channelDevelopLengths = 4.0; // channel: default travel before the window / lambda0 (the wake's
+                                        // water has passed the body: the stations reach 3 lambda0)
 };
 
 // Sizes and times derived from the parameters, in SI units.
@@ -42,14 +50,22 @@ struct TransomLayout {
     double lambda0 = 0;      // 2 pi U^2 / g [m]
     double lambdaDepth = 0;  // finite-depth linear wavelength [m]
     double depth = 0;        // water depth [m]
-    double tankLength = 0;   // [m]
+    double tankLength = 0;   // x of the water's upstream end: the far wall (towed), the inflow (channel) [m]
     double transomStart = 0; // initial x of the transom face [m]
+    bool channel = false;    // the open channel: the frame is the body's, the water flows in -x
+    double bufferWidth = 0;  // channel: width of the inflow and outflow buffers, beyond 0 and tankLength [m]
+    double dampingEnd = 0;   // channel: the damping zone's upstream end; it starts at x = 0 [m]
     double rampTime = 0;     // [s]
     double windowStart = 0;  // start of the averaging window [s]
     double endTime = 0;      // [s]
 
-    // x of the transom face at time t [m]: the integral of the ramped speed.
+    // x of the transom face at time t [m]: the integral of the ramped speed (towed), fixed (channel).
     double transomX(double t) const;
+    // The body's speed through the still water at time t, the ramp's [m/s].
+    double bodySpeed(double t) const;
+    // The speed of the simulation's frame in the tank's at time t: the body's (channel) or 0 (towed)
+    // [m/s]; a particle's velocity in the tank's frame is its velocity plus this in x.
+    double frameSpeed(double t) const { return channel ? bodySpeed(t) : 0.0; }
 };
 
 TransomLayout transomLayout(const TransomParams& p);

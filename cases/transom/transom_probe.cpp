@@ -106,7 +106,7 @@ void TransomProbe::sample(const Simulation& sim) {
     for (int a = 0; a < ps.size(); ++a) {
         if (!ps.isFluid(a)) continue;
         fluid.push_back(ps.r[a]);
-        velocity.push_back(ps.v[a]);
+        velocity.push_back(ps.v[a] + Vec(layout_.frameSpeed(t), 0.0)); // the tank's frame
         inBody += deepInsideTransomBody(p_, layout_, ps.r[a], t);
     }
     results_.maxFluidInBody = std::max(results_.maxFluidInBody, inBody);
@@ -147,11 +147,13 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
     const ParticleSet& ps = sim.particles();
     const neighbors::Box& box = sim.settings().domain;
     const double xt = layout_.transomX(sim.time());
+    // The body is the towed tank's moving boundary and the channel's wall (its bottom is the belt).
+    const ParticleType hull = layout_.channel ? ParticleType::Wall : ParticleType::Body;
     for (int a = 0; a < ps.size(); ++a) {
         const Vec& x = ps.r[a];
-        if (ps.type[a] == ParticleType::Body)
+        if (ps.type[a] == hull)
             r.boundaryLost += !insideTransomBody(p_, T, x.x() - xt, x.y(), -0.5 * layout_.dx);
-        else if (ps.type[a] == ParticleType::Wall)
+        else if (ps.isWallOrBody(a))
             r.boundaryLost +=
                 !(x.x() >= box.lo.x() && x.x() <= box.hi.x() && x.y() >= box.lo.y() && x.y() <= box.hi.y());
     }
