@@ -13,9 +13,29 @@ Vec OpenChannel::frameForce(Real t) const {
     return (stream(t + d) - stream(t - d)) / (2.0 * d);
 }
 
-void OpenChannel::exchange(ParticleSet& ps, Real t) const {
-    const int n = ps.size();
+Real OpenChannel::outflowLevel(const ParticleSet& ps) const {
+    const Real length = dampingEnd - outflowX;
+    Real area = 0.0;
+    for (int a = 0; a < ps.size(); ++a) { // in index order: the same sum at any thread count
+        const Real x = ps.r[a].x();
+        if (!ps.isFluid(a) || x < outflowX || x >= dampingEnd) continue;
+        const Real s = std::sin(M_PI * (x - outflowX) / length);
+        area += s * s;
+    }
+    return area * dx * dx / (0.5 * length) - depth; // the weight's integral is length / 2
+}
+
+Vec OpenChannel::outflowVelocity(Real t) const {
     const Vec u = stream(t);
+    const Real speed = u.norm();
+    if (speed == 0.0) return u;
+    return u + std::sqrt(gravity / depth) * outflowLevel_ * u / speed;
+}
+
+void OpenChannel::exchange(ParticleSet& ps, Real t) {
+    const int n = ps.size();
+    outflowLevel_ = outflowLevel(ps);
+    const Vec u = outflowVelocity(t);
     const Real middle = 0.5 * (inflowX + outflowX); // inflow buffer upstream of it, outflow downstream
     std::vector<int> keep;
     std::vector<int> entered; // inflow buffer particles that became fluid: each leaves a copy behind
@@ -67,16 +87,18 @@ void OpenChannel::exchange(ParticleSet& ps, Real t) const {
     }
 }
 
-void OpenChannel::applyStreamVelocity(ParticleSet& ps, Real t) const {
-    const Vec u = stream(t);
+void OpenChannel::applyBufferVelocity(ParticleSet& ps, Real t) const {
+    const Vec in = stream(t);
+    const Vec out = outflowVelocity(t);
+    const Real middle = 0.5 * (inflowX + outflowX);
     const int n = ps.size();
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a)
-        if (ps.type[a] == ParticleType::Buffer) ps.v[a] = u;
+        if (ps.type[a] == ParticleType::Buffer) ps.v[a] = ps.r[a].x() > middle ? in : out;
 }
 
 void OpenChannel::damp(ParticleSet& ps, Real t, Real dt) const {
-    const Vec u = stream(t);
+    const Vec u = outflowVelocity(t);
     const Real length = dampingEnd - outflowX;
     const int n = ps.size();
 #pragma omp parallel for schedule(static)

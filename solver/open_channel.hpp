@@ -10,10 +10,15 @@
 //   copy of it W further upstream takes its place, so the buffer stays a whole lattice and fixes the
 //   level and speed of the water that enters.
 // - A fluid particle that crosses outflowX joins the outflow buffer: its density is frozen and it moves
-//   at the stream's velocity until it leaves the buffer at outflowX - W, where it is dropped. The buffer
+//   at the outflow's velocity until it leaves the buffer at outflowX - W, where it is dropped. The buffer
 //   gives the fluid beside it a full kernel support. Over the damping zone the fluid's velocity is relaxed
-//   toward the stream's, so that the wake's waves are absorbed before they reach the buffer. The level
-//   there settles where the outflow carries the inflow's volume.
+//   toward the outflow's, so that the wake's waves are absorbed before they reach the buffer.
+// - The outflow lets long waves out: its velocity is the stream's plus sqrt(g / d) eta along the stream,
+//   eta the water's mean level over the damping zone (Sommerfeld's condition for a long wave leaving,
+//   u' = c eta / d with c = sqrt(g d)). A fixed outflow velocity reflects them, and the surge that the
+//   body's drag sends upstream, reflected by the inflow (whose velocity is fixed), stays between the
+//   inflow and the body (0.53 T high at Fn_T = 2; cases/transom/README.md). In a steady state eta = 0:
+//   the outflow carries the inflow's volume.
 // - The bottom's particles (type Body, moved by the case's PrescribedMotion at the stream's velocity) are
 //   a belt: one that passes beltStart moves forward by beltLength.
 // - The frame is the body's: while the stream speeds up, the fluid feels the frame's force d stream / dt.
@@ -36,17 +41,28 @@ struct OpenChannel {
     Real dampingRate = 0.0; // relaxation rate at outflowX, falling as distance^2 to 0 at dampingEnd [1/s]
     Real beltStart = 0.0;   // a bottom particle downstream of this ... [m]
     Real beltLength = 0.0;  // ... moves this far upstream (a whole number of dx) [m]
+    Real depth = 0.0;       // the undisturbed water's depth d [m]
+    Real gravity = 9.81;    // g [m/s^2]
+    Real dx = 0.0;          // the particles' spacing: a fluid particle stands for dx^2 of water [m]
 
     // The frame's force per unit mass at time t: d stream / dt by a central difference [m/s^2].
     Vec frameForce(Real t) const;
-    // Inflow buffer particles that crossed inflowX become fluid (and their copies W upstream, buffer);
-    // fluid that crossed outflowX becomes outflow buffer at the stream's velocity; buffer particles past
-    // outflowX - W are dropped; belt particles past beltStart move forward.
-    void exchange(ParticleSet& ps, Real t) const;
-    // Sets every buffer particle's velocity to stream(t).
-    void applyStreamVelocity(ParticleSet& ps, Real t) const;
-    // Relaxes the fluid's velocity toward stream(t) over the damping zone for a step of dt.
+    // Measures the outflow level; inflow buffer particles that crossed inflowX become fluid (and their
+    // copies W upstream, buffer); fluid that crossed outflowX becomes outflow buffer at the outflow's
+    // velocity; buffer particles past outflowX - W are dropped; belt particles past beltStart move forward.
+    void exchange(ParticleSet& ps, Real t);
+    // Sets the inflow buffer's velocity to stream(t), the outflow buffer's to outflowVelocity(t).
+    void applyBufferVelocity(ParticleSet& ps, Real t) const;
+    // Relaxes the fluid's velocity toward outflowVelocity(t) over the damping zone for a step of dt.
     void damp(ParticleSet& ps, Real t, Real dt) const;
+    // The water's mean level over the damping zone above the undisturbed one [m]: the fluid particles'
+    // area (dx^2 each) weighted by sin^2 across the zone, so that a particle's crossing changes it smoothly.
+    Real outflowLevel(const ParticleSet& ps) const;
+    // stream(t) plus sqrt(g / d) times the outflow level of the latest exchange, along the stream.
+    Vec outflowVelocity(Real t) const;
+
+  private:
+    Real outflowLevel_ = 0.0; // measured at the start of each step, by exchange()
 };
 
 } // namespace sph

@@ -67,7 +67,7 @@ void Simulation::ensureGrid() {
 void Simulation::updateDerived(Real t) {
     const PhaseTimer timer(profile_.derived);
     if (motion_) applyBodyVelocity(*motion_, t, ps_);
-    if (channel_) channel_->applyStreamVelocity(ps_, t);
+    if (channel_) channel_->applyBufferVelocity(ps_, t);
     applyEquationOfState(settings_.eos, ps_);
 }
 

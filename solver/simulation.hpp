@@ -39,7 +39,7 @@ class Simulation {
     // their prescribed velocity (walls: zero). The grid's cells are padded by a skin, and it is
     // rebuilt inside the step only when particles have moved more than half the skin.
     // In an open channel (solver/open_channel.hpp) particles enter and leave at the step's start, buffer
-    // particles move at the stream's velocity with their density fixed, and the damping zone relaxes the
+    // particles move at the inflow's or outflow's velocity with their density fixed, and the damping zone relaxes the
     // fluid's velocity after the corrector.
     void step();
 

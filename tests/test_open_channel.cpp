@@ -43,6 +43,8 @@ struct ChannelCase {
         channel.dampingRate = 15.0 * U / 1.0;
         channel.beltStart = -W - 3 * dx;
         channel.beltLength = length + 2 * W + 6 * dx;
+        channel.depth = depth;
+        channel.dx = dx;
         const TaitEos eos = settings.eos;
         auto rhoAt = [&](Real y) { return cases::hydrostaticDensity(eos, 9.81, 0.0, y); };
         cases::addFluidBlock(particles, Vec(-W, -depth), Vec(length + W, 0.0), dx, rhoAt);
@@ -77,6 +79,9 @@ TEST(OpenChannel, ExchangeKeepsTheBufferWholeAndDropsWhatLeaves) {
     c.bufferWidth = 0.3;
     c.beltStart = -0.5;
     c.beltLength = 11.0;
+    c.dampingEnd = 1.0;
+    c.depth = 0.1;
+    c.dx = 0.1;
     ParticleSet ps;
     ps.add(Vec(9.99, -0.05), Vec(-1.0, 0.0), 1001.0, 0.01, ParticleType::Buffer); // crossed inflowX
     ps.add(Vec(10.2, -0.05), Vec(-1.0, 0.0), 1001.0, 0.01, ParticleType::Buffer); // still in the buffer
@@ -105,11 +110,26 @@ TEST(OpenChannel, ExchangeKeepsTheBufferWholeAndDropsWhatLeaves) {
     EXPECT_EQ(ps.m[copy], 0.01);
     EXPECT_EQ(ps.type[withId(1)], ParticleType::Buffer);
     EXPECT_EQ(ps.type[leaving], ParticleType::Buffer);
-    EXPECT_EQ(ps.v[leaving], Vec(-2.0, 0.0));
+    // No water over the damping zone: the level is -d, and the outflow runs slower than the stream.
+    EXPECT_NEAR(ps.v[leaving].x(), -2.0 + std::sqrt(9.81 / 0.1) * 0.1, 1e-12);
+    EXPECT_EQ(ps.v[leaving].y(), 0.0);
     EXPECT_EQ(ps.rho[leaving], 1002.0);
     EXPECT_NEAR(ps.r[belt].x(), -0.51 + 11.0, 1e-12);
     EXPECT_EQ(ps.type[withId(5)], ParticleType::Fluid);
     EXPECT_EQ(ps.p.size(), ps.r.size()) << "every field has every particle";
+}
+
+TEST(OpenChannel, OutflowLevelIsTheWatersMeanLevelOverTheDampingZone) {
+    ChannelCase c;
+    EXPECT_NEAR(c.channel.outflowLevel(c.particles), 0.0, 1e-3 * c.dx); // the lattice at the still level
+    ParticleSet raised = c.particles;
+    for (int i = 0; i < 100; ++i) // one more row over the zone: the level rises by dx
+        raised.add(Vec((i + 0.5) * c.dx, 0.5 * c.dx), Vec::Zero(), 1000.0, 1000.0 * c.dx * c.dx,
+                   ParticleType::Fluid);
+    EXPECT_NEAR(c.channel.outflowLevel(raised), c.dx, 1e-3 * c.dx);
+    // Sommerfeld's long wave leaves: the outflow runs faster by sqrt(g / d) eta after an exchange.
+    c.channel.exchange(raised, 1.0);
+    EXPECT_NEAR(c.channel.outflowVelocity(1.0).x(), -c.U - std::sqrt(9.81 / c.depth) * c.dx, 1e-3);
 }
 
 TEST(OpenChannel, UniformStreamKeepsItsLevelSpeedAndPressure) {

@@ -126,6 +126,9 @@ void addOpenChannel(CaseSetup& setup, const TransomParams& p, const TransomLayou
     c.dampingRate = 15.0 * L.U / L.dampingEnd;
     c.beltStart = beltStart;
     c.beltLength = beltLength;
+    c.depth = L.depth;
+    c.gravity = L.g;
+    c.dx = L.dx;
     setup.motion = PrescribedMotion{c.stream};
     setup.channel = c;
     // The speed in the tank's frame, for the render (the simulation's velocities are the body's frame's).
