@@ -95,7 +95,8 @@ void visitPairsOf(const RateInputs& in, ParticleSet& ps, const PairSources& src,
 // pairs reach at most into the next band), each band by one thread in index order: no two threads write
 // one particle, and every sum's order is fixed by the particles alone, so the result is bitwise the same
 // at any number of threads. Every pair takes the fluid's terms on both sides; a wall or body particle
-// keeps only its density rate, and only when BoundaryTerms has continuity.
+// keeps its density rate, only when BoundaryTerms has continuity, and in dvdt the reaction of its pairs
+// (the gather pass leaves it zero).
 template <class Kernel, class FluidTerms, class BoundaryTerms>
 void computeRatesSymmetric(ParticleSet& ps, const neighbors::HalfNeighborList& list, const Kernel& kernel,
                            const RateParams& prm) {
@@ -132,7 +133,8 @@ void computeRatesSymmetric(ParticleSet& ps, const neighbors::HalfNeighborList& l
             ps.drdt[a] = ps.v[a] + prm.eps * ps.drdt[a];
         } else {
             if constexpr (BoundaryTerms::empty) ps.drhodt[a] = 0.0;
-            ps.dvdt[a] = Vec::Zero();
+            // dvdt keeps the pairs' reaction: the force per unit mass of its neighbours on it (the
+            // fluid's on a wall, for the body's drag; its motion is prescribed, so nothing integrates it).
             ps.drdt[a] = ps.v[a];
             ps.muMax[a] = 0.0;
             if constexpr (withShifting) {

@@ -39,8 +39,8 @@ class Simulation {
     // their prescribed velocity (walls: zero). The grid's cells are padded by a skin, and it is
     // rebuilt inside the step only when particles have moved more than half the skin.
     // In an open channel (solver/open_channel.hpp) particles enter and leave at the step's start, buffer
-    // particles move at the inflow's or outflow's velocity with their density fixed, and the damping zone relaxes the
-    // fluid's velocity after the corrector.
+    // particles move at the inflow's or outflow's velocity with their density fixed, and the damping zone
+    // relaxes the fluid's velocity after the corrector.
     void step();
 
     const ParticleSet& particles() const { return ps_; }
@@ -61,6 +61,10 @@ class Simulation {
     Vec gravityAt(Real t) const;
     // Rates of the current state at the current time (used by the first step and by tests).
     void evaluateRates(Real t);
+    // The force of their neighbours on the particles of type t in the last rates evaluation [N/m] (their
+    // dvdt, the symmetric pass's reactions for walls and bodies), or nothing if the particles have been
+    // reordered since (a grid rebuild inside the step).
+    std::optional<Vec> forceOn(ParticleType t) const;
 
   private:
     void rebuildGrid(bool carryStepStart);
@@ -84,6 +88,7 @@ class Simulation {
     Real dt_ = 0.0;
     long steps_ = 0;
     long gridBuilds_ = 0;
+    long ratesGridBuild_ = -1; // gridBuilds_ at the last rates evaluation
     StepProfile profile_;
 };
 

@@ -49,8 +49,22 @@ void expectSymmetricEqualsGather(cases::RunOverrides o) {
     // Only the order of the sums differs: round-off, about 1e-16 per term (tolerance: 1e-12).
     const double tol = 1e-12;
     EXPECT_LT(relativeDifference(n, [&](int a) { return std::pair(g.drhodt[a], s.drhodt[a]); }), tol);
-    EXPECT_LT(relativeDifference(n, [&](int a) { return std::pair(g.dvdt[a].x(), s.dvdt[a].x()); }), tol);
-    EXPECT_LT(relativeDifference(n, [&](int a) { return std::pair(g.dvdt[a].y(), s.dvdt[a].y()); }), tol);
+    // The fluid's accelerations (a wall's dvdt is the symmetric pass's reaction, zero in the gather pass).
+    auto fluidOnly = [&](const Vec& v, int a) { return g.isFluid(a) ? v : Vec::Zero(); };
+    EXPECT_LT(
+        relativeDifference(n, [&](int a) { return std::pair(g.dvdt[a].x(), fluidOnly(s.dvdt[a], a).x()); }),
+        tol);
+    EXPECT_LT(
+        relativeDifference(n, [&](int a) { return std::pair(g.dvdt[a].y(), fluidOnly(s.dvdt[a], a).y()); }),
+        tol);
+    // Action and reaction: the walls' reactions balance the pair forces on the fluid (round-off).
+    Vec total = Vec::Zero(), scale = Vec::Zero();
+    for (int a = 0; a < n; ++a) {
+        const Vec f = s.m[a] * (s.isFluid(a) ? Vec(s.dvdt[a] - gatherSettings.gravity) : s.dvdt[a]);
+        total += f;
+        scale += f.cwiseAbs();
+    }
+    EXPECT_LT(total.norm(), 1e-12 * scale.norm());
     EXPECT_LT(relativeDifference(n, [&](int a) { return std::pair(g.drdt[a].x(), s.drdt[a].x()); }), tol);
     EXPECT_LT(relativeDifference(n, [&](int a) { return std::pair(g.drdt[a].y(), s.drdt[a].y()); }), tol);
     EXPECT_LT(relativeDifference(n, [&](int a) { return std::pair(g.muMax[a], s.muMax[a]); }), tol);

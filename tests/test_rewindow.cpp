@@ -83,6 +83,8 @@ TEST(Rewindow, RunsOwnWindowGivesTheProbesStatistics) {
     expectClose(w.upstream.level, r.results.upstream.level, "upstream level");
     expectClose(w.upstream.speed, r.results.upstream.speed, "upstream speed");
     EXPECT_GT(w.upstream.level, -0.1); // measured, not NaN: the water ahead of the bow is found
+    expectClose(w.meanDrag, r.results.meanDrag, "drag");
+    EXPECT_GT(r.results.meanDrag, 0.0) << "the water resists the body's start";
 }
 
 TEST(Rewindow, ShorterWindowTakesItsOwnSamples) {

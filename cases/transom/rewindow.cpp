@@ -15,8 +15,9 @@ namespace sph::cases {
 
 namespace {
 
-// eta.csv: t, transom x, wetted height, fluid in body, gap, share wetted, upstream level and speed, stations
-constexpr int kFirstStation = 8;
+// eta.csv: t, transom x, wetted height, fluid in body, gap, share wetted, upstream level and speed, drag,
+// stations
+constexpr int kFirstStation = 9;
 
 double metric(const std::map<std::string, double>& m, const std::string& name,
               const std::filesystem::path& f) {
@@ -52,7 +53,7 @@ RecordedTransomRun readTransomRun(const std::filesystem::path& dir) {
 
     const std::filesystem::path etaFile = dir / "eta.csv";
     const io::CsvTable eta = io::readCsvTable(etaFile);
-    if (eta.columns.size() <= kFirstStation || eta.columns[kFirstStation - 1] != "upstream_speed_m_per_s")
+    if (eta.columns.size() <= kFirstStation || eta.columns[kFirstStation - 1] != "drag_N_per_m")
         throw std::runtime_error(etaFile.string() + ": not the columns of a transom probe's eta.csv");
     for (size_t c = kFirstStation; c < eta.columns.size(); ++c) {
         const std::string& name = eta.columns[c]; // eta_xi<xi/T>T
@@ -63,7 +64,7 @@ RecordedTransomRun readTransomRun(const std::filesystem::path& dir) {
     for (const std::vector<double>& row : eta.rows) {
         run.time.push_back(row[0]);
         run.samples.add(std::vector<double>(row.begin() + kFirstStation, row.end()), row[2], row[4], row[5],
-                        UpstreamState{row[6], row[7]});
+                        UpstreamState{row[6], row[7]}, row[8]);
     }
     return run;
 }
@@ -80,7 +81,8 @@ WindowStatistics statisticsOver(const RecordedTransomRun& run, double start, dou
         if (run.time[k] >= start && (toTheEnd || run.time[k] <= end))
             in.add(run.samples.eta[k], run.samples.wettedHeight[k], run.samples.bottomGap[k],
                    run.samples.bottomWetted[k],
-                   UpstreamState{run.samples.upstreamLevel[k], run.samples.upstreamSpeed[k]});
+                   UpstreamState{run.samples.upstreamLevel[k], run.samples.upstreamSpeed[k]},
+                   run.samples.drag[k]);
     if (in.size() == 0) {
         std::ostringstream msg;
         msg << "no sample between " << start << " s and " << end << " s";

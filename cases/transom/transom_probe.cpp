@@ -32,7 +32,8 @@ std::vector<std::string> TransomProbe::csvColumns() const {
                                      "bottom_gap_m",
                                      "bottom_wetted_fraction",
                                      "upstream_level_m",
-                                     "upstream_speed_m_per_s"};
+                                     "upstream_speed_m_per_s",
+                                     "drag_N_per_m"};
     for (double xi : xi_) {
         std::ostringstream name;
         name << "eta_xi" << xi / layout_.T << "T";
@@ -51,7 +52,7 @@ void TransomProbe::open(const std::filesystem::path& dir) {
 }
 
 void TransomProbe::save(io::CheckpointWriter& out) {
-    out.put(std::string("transom probe 4")); // 2: the bottom's contact; 3: its share wetted; 4: upstream
+    out.put(std::string("transom probe 5")); // 2: bottom contact; 3: its share wetted; 4: upstream; 5: drag
     out.put(nextSample_);
     out.put(results_.maxFluidInBody);
     out.put<std::uint64_t>(window_.eta.size());
@@ -61,6 +62,9 @@ void TransomProbe::save(io::CheckpointWriter& out) {
     out.put(window_.bottomWetted);
     out.put(window_.upstreamLevel);
     out.put(window_.upstreamSpeed);
+    out.put(window_.drag);
+    out.put(dragImpulse_);
+    out.put(dragTime_);
     out.put(csv_->bytes());
     matrix_.flush();
     out.put(static_cast<std::uintmax_t>(matrix_.tellp()));
@@ -68,7 +72,7 @@ void TransomProbe::save(io::CheckpointWriter& out) {
 
 void TransomProbe::resume(const std::filesystem::path& dir, io::CheckpointReader& in) {
     dir_ = dir;
-    in.expect("transom probe 4");
+    in.expect("transom probe 5");
     nextSample_ = in.get<double>();
     results_.maxFluidInBody = in.get<int>();
     window_.eta.resize(in.getCount(sizeof(std::uint64_t)));
@@ -78,6 +82,9 @@ void TransomProbe::resume(const std::filesystem::path& dir, io::CheckpointReader
     in.get(window_.bottomWetted);
     in.get(window_.upstreamLevel);
     in.get(window_.upstreamSpeed);
+    in.get(window_.drag);
+    dragImpulse_ = in.get<double>();
+    dragTime_ = in.get<double>();
     csv_ = std::make_unique<io::CsvWriter>(dir / "eta.csv", csvColumns(), in.get<std::uintmax_t>());
     io::truncateForResume(dir / "eta_xt.dat", in.get<std::uintmax_t>());
     matrix_.open(dir / "eta_xt.dat", std::ios::in | std::ios::out); // tellp is the size, as in CsvWriter
@@ -95,6 +102,13 @@ double TransomProbe::wettedHeight(const std::vector<Vec>& fluid, double xt) cons
 
 void TransomProbe::sample(const Simulation& sim) {
     const double t = sim.time();
+    // The body: the towed tank's moving boundary, the channel's wall (its bottom is the belt). A step
+    // whose particles were reordered after its last rates is left out.
+    const std::optional<Vec> force = sim.forceOn(layout_.channel ? ParticleType::Wall : ParticleType::Body);
+    if (force) {
+        dragImpulse_ -= force->x() * sim.lastDt(); // the drag opposes the motion through the water: -x
+        dragTime_ += sim.lastDt();
+    }
     if (t < nextSample_) return;
     while (nextSample_ <= t) nextSample_ += p_.sampleInterval * layout_.T / layout_.U;
     const ParticleSet& ps = sim.particles();
@@ -131,14 +145,18 @@ void TransomProbe::sample(const Simulation& sim) {
                             bottom.meanGap,
                             bottom.wettedFraction,
                             upstream.level,
-                            upstream.speed};
+                            upstream.speed,
+                            dragTime_ > 0.0 ? dragImpulse_ / dragTime_ : std::nan("")};
+    const double drag = row.back();
+    dragImpulse_ = dragTime_ = 0.0;
     row.insert(row.end(), eta.begin(), eta.end());
     csv_->writeRow(row);
     matrix_ << t * layout_.U / layout_.T;
     for (double e : eta)
         matrix_ << ' ' << (std::isnan(e) ? std::string("NaN") : std::to_string(e / layout_.T));
     matrix_ << '\n' << std::flush;
-    if (t >= layout_.windowStart) window_.add(eta, wetted, bottom.meanGap, bottom.wettedFraction, upstream);
+    if (t >= layout_.windowStart)
+        window_.add(eta, wetted, bottom.meanGap, bottom.wettedFraction, upstream, drag);
 }
 
 void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
@@ -158,6 +176,7 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
                 !(x.x() >= box.lo.x() && x.x() <= box.hi.x() && x.y() >= box.lo.y() && x.y() <= box.hi.y());
     }
     static_cast<WindowStatistics&>(r) = windowStatistics(xi_, window_, layout_.lambda0, kDryHeight * T);
+    const double dragScale = sim.settings().eos.rho0 * layout_.g * T * T; // rho g T^2 [N/m]
     r.effectiveFroude = effectiveFroude(layout_.U, T, layout_.g, r.upstream);
 
     io::CsvWriter profile(dir_ / "profile.csv",
@@ -194,6 +213,7 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
         {"upstream_level_over_T", r.upstream.level / T},
         {"upstream_speed_over_U", r.upstream.speed / layout_.U},
         {"effective_froude", r.effectiveFroude},
+        {"drag_over_rho_g_T2", r.meanDrag / dragScale},
         {"max_fluid_in_body", r.maxFluidInBody},
         {"boundary_particles_lost", r.boundaryLost},
         {"draft_m", T},
@@ -227,6 +247,7 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
             << "  ahead of the bow (" << kUpstreamFrom << "-" << kUpstreamTo << " T): the water's level "
             << r.upstream.level / T << " T, its speed " << r.upstream.speed / layout_.U
             << " U: the body meets Fn_T = (U - u) / sqrt(g (T + level)) = " << r.effectiveFroude << "\n"
+            << "  the body's drag (mean over the window) " << r.meanDrag / dragScale << " rho g T^2\n"
             << "  most fluid particles inside the body at a sample: " << r.maxFluidInBody
             << ", boundary particles lost: " << r.boundaryLost << "\n";
     if (!c.found)

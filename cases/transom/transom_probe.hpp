@@ -28,7 +28,9 @@ struct TransomResults : WindowStatistics {
 // below kDryHeight T. Under the flat bottom, at stations one station spacing apart from the transom to the
 // bow's knuckle, the gap between the bottom and the top of the water below it by the same rule
 // (bottom_contact.hpp); a station is wetted when the gap is below kDryHeight T. Ahead of the bow, the
-// water's level and speed (upstream_state.hpp), from which the draft Froude number the body meets. Writes
+// water's level and speed (upstream_state.hpp), from which the draft Froude number the body meets. The
+// body's drag: the x-force of the fluid on its particles (the symmetric pass's reactions), every step,
+// its mean since the previous sample in each row. Writes
 // eta.csv (every
 // sample: what the window's statistics read, so that sph_transom_window can recompute them for another
 // window), eta_xt.dat (gnuplot nonuniform matrix), and at the end profile.csv and metrics.csv (with the
@@ -63,6 +65,7 @@ class TransomProbe : public Probe {
     std::unique_ptr<io::CsvWriter> csv_;
     std::ofstream matrix_;
     double nextSample_ = 0.0;
+    double dragImpulse_ = 0.0, dragTime_ = 0.0; // integral of the drag over time since the last sample
     WindowSamples window_;
     TransomResults results_;
 };

@@ -33,6 +33,7 @@ WindowStatistics windowStatistics(const std::vector<double>& xi, const WindowSam
     };
     w.upstream.level = meanOfMeasured(samples.upstreamLevel);
     w.upstream.speed = meanOfMeasured(samples.upstreamSpeed);
+    w.meanDrag = meanOfMeasured(samples.drag);
     return w;
 }
 

@@ -17,15 +17,17 @@ struct WindowSamples {
     std::vector<double> bottomWetted;     // share of the bottom's stations wetted [-]
     std::vector<double> upstreamLevel;    // the water's level ahead of the bow [m] (NaN: not measured)
     std::vector<double> upstreamSpeed;    // the water's speed there, tank frame [m/s] (NaN likewise)
+    std::vector<double> drag;             // the body's drag, mean since the previous sample [N/m]
 
     void add(const std::vector<double>& etaAtStations, double wetted, double gap, double wettedShare,
-             const UpstreamState& upstream) {
+             const UpstreamState& upstream, double dragSinceLast) {
         eta.push_back(etaAtStations);
         wettedHeight.push_back(wetted);
         bottomGap.push_back(gap);
         bottomWetted.push_back(wettedShare);
         upstreamLevel.push_back(upstream.level);
         upstreamSpeed.push_back(upstream.speed);
+        drag.push_back(dragSinceLast);
     }
     int size() const { return static_cast<int>(eta.size()); }
 };
@@ -43,6 +45,7 @@ struct WindowStatistics {
     double bottomMeanGap = 0.0;    // [m]
     double bottomWettedFraction = 0.0; // share of (station, sample) pairs wetted [-]
     UpstreamState upstream;            // means over the samples that measured it [m, m/s]
+    double meanDrag = 0.0;             // the body's drag, mean over the window [N/m]
 };
 
 // xi: the stations' distances behind the transom [m]; dryHeight: the face is dry below it [m].
