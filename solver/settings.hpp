@@ -6,6 +6,7 @@
 #include "solver/types.hpp"
 
 #include <map>
+#include <optional>
 #include <string>
 
 namespace sph {
@@ -68,6 +69,9 @@ struct SolverSettings {
     ShiftNearSurface shiftNearSurface = ShiftNearSurface::Dropped;
     neighbors::Box domain{Vec::Zero(), Vec::Ones()}; // box of the neighbour grid [m]
     PairLoop pairLoop = PairLoop::Symmetric;
+    // The particles whose neighbours' force each rates pass sums (Simulation::forceOn: a body's drag,
+    // from the symmetric pass's reactions); none: nothing summed.
+    std::optional<ParticleType> measureForceOn;
 
     Real h() const { return hOverDx * dx; }
 };

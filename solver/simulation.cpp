@@ -85,16 +85,12 @@ void Simulation::evaluateRates(Real t) {
     }
     const PhaseTimer timer(profile_.rates);
     rates_(ps_, NeighborSearch{grid_, halfList_}, kernel_, params_);
-    ratesGridBuild_ = gridBuilds_;
+    if (settings_.measureForceOn) {
+        force_ = Vec::Zero();
+        for (int a = 0; a < ps_.size(); ++a) // in index order: the same sum at any thread count
+            if (ps_.type[a] == *settings_.measureForceOn) force_ += ps_.m[a] * ps_.dvdt[a];
+    }
     ++profile_.rateEvaluations;
-}
-
-std::optional<Vec> Simulation::forceOn(ParticleType t) const {
-    if (ratesGridBuild_ != gridBuilds_) return std::nullopt;
-    Vec force = Vec::Zero();
-    for (int a = 0; a < ps_.size(); ++a) // in index order: the same sum at any thread count
-        if (ps_.type[a] == t) force += ps_.m[a] * ps_.dvdt[a];
-    return force;
 }
 
 void Simulation::saveStepStart() {

@@ -61,10 +61,10 @@ class Simulation {
     Vec gravityAt(Real t) const;
     // Rates of the current state at the current time (used by the first step and by tests).
     void evaluateRates(Real t);
-    // The force of their neighbours on the particles of type t in the last rates evaluation [N/m] (their
-    // dvdt, the symmetric pass's reactions for walls and bodies), or nothing if the particles have been
-    // reordered since (a grid rebuild inside the step).
-    std::optional<Vec> forceOn(ParticleType t) const;
+    // The force of their neighbours on the particles of settings().measureForceOn in the last rates
+    // evaluation [N/m]: the sum of their m dvdt, for walls and bodies the symmetric pass's reactions
+    // (zero in the gather pass, and when nothing is measured).
+    Vec forceOn() const { return force_; }
 
   private:
     void rebuildGrid(bool carryStepStart);
@@ -88,7 +88,7 @@ class Simulation {
     Real dt_ = 0.0;
     long steps_ = 0;
     long gridBuilds_ = 0;
-    long ratesGridBuild_ = -1; // gridBuilds_ at the last rates evaluation
+    Vec force_ = Vec::Zero(); // on the particles of settings_.measureForceOn, at the last rates
     StepProfile profile_;
 };
 

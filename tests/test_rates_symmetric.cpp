@@ -101,3 +101,23 @@ TEST(SymmetricRates, EqualGatherWithFlooredWallsShiftingAndNoXsph) {
     o.eps = 0.0;
     expectSymmetricEqualsGather(o);
 }
+
+TEST(SymmetricRates, WallsCarryTheWeightOfTheWaterAtRest) {
+    // The reactions summed over the walls (Simulation::forceOn) are the water's force on them: at rest,
+    // its weight down and nothing sideways. Tolerance 3%, VALIDATION.md section 1's for the pressure.
+    cases::RunOverrides o;
+    o.resolution = 20;
+    cases::CaseSetup setup = cases::findCase("hydrostatic_tank")->make(o);
+    setup.settings.measureForceOn = ParticleType::Wall;
+    Simulation sim(setup.particles, setup.settings, setup.motion);
+    sim.evaluateRates(1e3); // after any gravity ramp
+    double weight = 0.0;
+    for (int a = 0; a < sim.particles().size(); ++a)
+        if (sim.particles().isFluid(a)) weight += sim.particles().m[a] * -setup.settings.gravity.y();
+    EXPECT_NEAR(sim.forceOn().y(), -weight, 0.03 * weight);
+    EXPECT_NEAR(sim.forceOn().x(), 0.0, 1e-6 * weight);
+    setup.settings.measureForceOn.reset();
+    Simulation unmeasured(setup.particles, setup.settings, setup.motion);
+    unmeasured.evaluateRates(1e3);
+    EXPECT_EQ(unmeasured.forceOn(), Vec::Zero()) << "nothing summed unless asked";
+}

@@ -258,6 +258,9 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     // --scheme paper restores the paper's model.
     s.shifting = p.shifting;
     s.boundaryViscosity = p.boundaryViscosity;
+    // The drag: the force on the body, the towed tank's moving boundary and the channel's wall (whose
+    // bottom, the belt, is the moving boundary there).
+    s.measureForceOn = L.channel ? ParticleType::Wall : ParticleType::Body;
     applyCommonOverrides(o, setup);
 
     const TaitEos eos = s.eos;

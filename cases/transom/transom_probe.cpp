@@ -102,13 +102,9 @@ double TransomProbe::wettedHeight(const std::vector<Vec>& fluid, double xt) cons
 
 void TransomProbe::sample(const Simulation& sim) {
     const double t = sim.time();
-    // The body: the towed tank's moving boundary, the channel's wall (its bottom is the belt). A step
-    // whose particles were reordered after its last rates is left out.
-    const std::optional<Vec> force = sim.forceOn(layout_.channel ? ParticleType::Wall : ParticleType::Body);
-    if (force) {
-        dragImpulse_ -= force->x() * sim.lastDt(); // the drag opposes the motion through the water: -x
-        dragTime_ += sim.lastDt();
-    }
+    // The force on the body (settings.measureForceOn, set by the case) at the step's last rates pass.
+    dragImpulse_ -= sim.forceOn().x() * sim.lastDt(); // the drag opposes the motion through the water: -x
+    dragTime_ += sim.lastDt();
     if (t < nextSample_) return;
     while (nextSample_ <= t) nextSample_ += p_.sampleInterval * layout_.T / layout_.U;
     const ParticleSet& ps = sim.particles();
