@@ -15,10 +15,10 @@
 //   toward the outflow's, so that the wake's waves are absorbed before they reach the buffer.
 // - The outflow lets long waves out: its velocity is the stream's plus sqrt(g / d) eta along the stream,
 //   eta the water's mean level over the damping zone (Sommerfeld's condition for a long wave leaving,
-//   u' = c eta / d with c = sqrt(g d)). A fixed outflow velocity reflects them, and the surge that the
-//   body's drag sends upstream, reflected by the inflow (whose velocity is fixed), stays between the
-//   inflow and the body (0.53 T high at Fn_T = 2; cases/transom/README.md). In a steady state eta = 0:
-//   the outflow carries the inflow's volume.
+//   u' = c eta / d with c = sqrt(g d)); a fixed outflow velocity would send them back up the channel. In
+//   a steady state eta = 0: the outflow carries the inflow's volume. (It does not bring down the water
+//   that piles up ahead of the transom's bow: the inflow, whose velocity is fixed, holds that in, as the
+//   towed tank's far wall does; cases/transom/README.md.)
 // - The bottom's particles (type Body, moved by the case's PrescribedMotion at the stream's velocity) are
 //   a belt: one that passes beltStart moves forward by beltLength.
 // - The frame is the body's: while the stream speeds up, the fluid feels the frame's force d stream / dt.
