@@ -121,11 +121,12 @@ TEST(Checkpoint, ResumedTransomRunWritesTheSameFilesAsOneRunThrough) {
         "transom", [] { return shortTransom(); }, 25);
 }
 
-// In the open channel particles enter and leave across the checkpoint (the stream starts at once: a
-// column of the inflow's enters every 38 steps, the first at step 19).
+// In the open channel particles enter and leave on both sides of the checkpoint: the stream starts at
+// once, and a column of the inflow's enters (and one of the outflow's leaves) about every 56 steps, the
+// first between steps 22 and 36 (the frames' counts of fluid and buffer particles), the next after 80.
 TEST(Checkpoint, ResumedChannelRunWritesTheSameFilesAsOneRunThrough) {
     expectResumeReproducesTheRun(
-        "channel", [] { return shortTransom(0.02, cases::Tank::Channel); }, 30);
+        "channel", [] { return shortTransom(0.02, cases::Tank::Channel); }, 45);
 }
 
 // Particles are the same at any thread count, so a run may be resumed at another one.
