@@ -8,11 +8,6 @@
 
 namespace sph {
 
-Vec OpenChannel::frameForce(Real t) const {
-    constexpr Real d = 1e-6;
-    return (stream(t + d) - stream(t - d)) / (2.0 * d);
-}
-
 Real OpenChannel::outflowLevel(const ParticleSet& ps) const {
     const Real length = dampingEnd - outflowX;
     Real area = 0.0;
@@ -26,7 +21,7 @@ Real OpenChannel::outflowLevel(const ParticleSet& ps) const {
 }
 
 Vec OpenChannel::outflowVelocity(Real t) const {
-    const Vec u = stream(t);
+    const Vec u = stream.velocity(t);
     const Real speed = u.norm();
     if (speed == 0.0) return u;
     return u + std::sqrt(gravity / depth) * outflowLevel_ * u / speed;
@@ -88,7 +83,7 @@ void OpenChannel::exchange(ParticleSet& ps, Real t) {
 }
 
 void OpenChannel::applyBufferVelocity(ParticleSet& ps, Real t) const {
-    const Vec in = stream(t);
+    const Vec in = stream.velocity(t);
     const Vec out = outflowVelocity(t);
     const Real middle = 0.5 * (inflowX + outflowX);
     const int n = ps.size();

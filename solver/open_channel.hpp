@@ -26,39 +26,38 @@
 // thread count, and a checkpoint (which stores the particles) resumes it exactly.
 #pragma once
 
+#include "solver/boundary_motion.hpp"
 #include "solver/particles.hpp"
-
-#include <functional>
 
 namespace sph {
 
 struct OpenChannel {
-    std::function<Vec(Real)> stream; // velocity of the undisturbed water in this frame at time t [m/s]
-    Real inflowX = 0.0;              // upstream end of the fluid [m]
-    Real outflowX = 0.0;             // downstream end of the fluid [m]
-    Real bufferWidth = 0.0;          // W, a whole number of dx, at least the kernel's support [m]
-    Real dampingEnd = 0.0;           // the damping zone's upstream end (> outflowX) [m]
-    Real dampingRate = 0.0; // relaxation rate at outflowX, falling as distance^2 to 0 at dampingEnd [1/s]
-    Real beltStart = 0.0;   // a bottom particle downstream of this ... [m]
-    Real beltLength = 0.0;  // ... moves this far upstream (a whole number of dx) [m]
-    Real depth = 0.0;       // the undisturbed water's depth d [m]
-    Real gravity = 9.81;    // g [m/s^2]
-    Real dx = 0.0;          // the particles' spacing: a fluid particle stands for dx^2 of water [m]
+    PrescribedMotion stream; // velocity of the undisturbed water in this frame, and of the belt [m/s]
+    Real inflowX = 0.0;      // upstream end of the fluid [m]
+    Real outflowX = 0.0;     // downstream end of the fluid [m]
+    Real bufferWidth = 0.0;  // W, a whole number of dx, at least the kernel's support [m]
+    Real dampingEnd = 0.0;   // the damping zone's upstream end (> outflowX) [m]
+    Real dampingRate = 0.0;  // relaxation rate at outflowX, falling as distance^2 to 0 at dampingEnd [1/s]
+    Real beltStart = 0.0;    // a bottom particle downstream of this ... [m]
+    Real beltLength = 0.0;   // ... moves this far upstream (a whole number of dx) [m]
+    Real depth = 0.0;        // the undisturbed water's depth d [m]
+    Real gravity = 9.81;     // g [m/s^2]
+    Real dx = 0.0;           // the particles' spacing: a fluid particle stands for dx^2 of water [m]
 
-    // The frame's force per unit mass at time t: d stream / dt by a central difference [m/s^2].
-    Vec frameForce(Real t) const;
+    // The frame's force per unit mass at time t: d stream / dt [m/s^2].
+    Vec frameForce(Real t) const { return stream.acceleration(t); }
     // Measures the outflow level; inflow buffer particles that crossed inflowX become fluid (and their
     // copies W upstream, buffer); fluid that crossed outflowX becomes outflow buffer at the outflow's
     // velocity; buffer particles past outflowX - W are dropped; belt particles past beltStart move forward.
     void exchange(ParticleSet& ps, Real t);
-    // Sets the inflow buffer's velocity to stream(t), the outflow buffer's to outflowVelocity(t).
+    // Sets the inflow buffer's velocity to the stream's at t, the outflow buffer's to outflowVelocity(t).
     void applyBufferVelocity(ParticleSet& ps, Real t) const;
     // Relaxes the fluid's velocity toward outflowVelocity(t) over the damping zone for a step of dt.
     void damp(ParticleSet& ps, Real t, Real dt) const;
     // The water's mean level over the damping zone above the undisturbed one [m]: the fluid particles'
     // area (dx^2 each) weighted by sin^2 across the zone, so that a particle's crossing changes it smoothly.
     Real outflowLevel(const ParticleSet& ps) const;
-    // stream(t) plus sqrt(g / d) times the outflow level of the latest exchange, along the stream.
+    // The stream's velocity at t plus sqrt(g / d) times the latest exchange's outflow level, along it.
     Vec outflowVelocity(Real t) const;
 
   private:

@@ -25,6 +25,5 @@ template <bool withWalls = true> struct XsphMean {
 };
 
 using Xsph = XsphMean<true>;
-using XsphFluidOnly = XsphMean<false>;
 
 } // namespace sph

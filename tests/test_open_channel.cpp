@@ -35,7 +35,7 @@ struct ChannelCase {
         settings.domain = {Vec(-W - 8 * dx, -depth - 6 * dx), Vec(length + W + 8 * dx, 0.5)};
         const Vec u(-U, 0.0);
         const Real tRamp = rampTime;
-        channel.stream = [u, tRamp](Real t) { return rampedVelocity(u, tRamp, t); };
+        channel.stream = PrescribedMotion{[u, tRamp](Real t) { return rampedVelocity(u, tRamp, t); }};
         channel.inflowX = length;
         channel.outflowX = 0.0;
         channel.bufferWidth = W;
@@ -57,9 +57,7 @@ struct ChannelCase {
         for (int a = 0; a < particles.size(); ++a) particles.id[a] = a;
     }
 
-    Simulation simulation() const {
-        return Simulation(particles, settings, PrescribedMotion{channel.stream}, {}, channel);
-    }
+    Simulation simulation() const { return Simulation(particles, settings, channel.stream, {}, channel); }
 };
 
 ParticleSet runChannel(int threads, int steps) {
@@ -73,7 +71,7 @@ ParticleSet runChannel(int threads, int steps) {
 
 TEST(OpenChannel, ExchangeKeepsTheBufferWholeAndDropsWhatLeaves) {
     OpenChannel c;
-    c.stream = [](Real) { return Vec(-2.0, 0.0); };
+    c.stream = PrescribedMotion{[](Real) { return Vec(-2.0, 0.0); }};
     c.inflowX = 10.0;
     c.outflowX = 0.0;
     c.bufferWidth = 0.3;

@@ -116,7 +116,7 @@ void addOpenChannel(CaseSetup& setup, const TransomParams& p, const TransomLayou
     addBoundaryBlock(setup.particles, Vec(beltStart, -L.depth - kWallLayers * L.dx),
                      Vec(beltStart + beltLength, -L.depth), L.dx, ParticleType::Body, rhoAt);
     OpenChannel c;
-    c.stream = [L](Real t) { return Vec(-L.bodySpeed(t), 0.0); };
+    c.stream = PrescribedMotion{[L](Real t) { return Vec(-L.bodySpeed(t), 0.0); }};
     c.inflowX = L.tankLength;
     c.outflowX = 0.0;
     c.bufferWidth = W;
@@ -129,7 +129,7 @@ void addOpenChannel(CaseSetup& setup, const TransomParams& p, const TransomLayou
     c.depth = L.depth;
     c.gravity = L.g;
     c.dx = L.dx;
-    setup.motion = PrescribedMotion{c.stream};
+    setup.motion = c.stream; // the belt
     setup.channel = c;
     // The speed in the tank's frame, for the render (the simulation's velocities are the body's frame's).
     setup.extraFields.push_back({"TankSpeed", [L](const ParticleSet& ps, double t, float* out) {
@@ -258,9 +258,7 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     // --scheme paper restores the paper's model.
     s.shifting = p.shifting;
     s.boundaryViscosity = p.boundaryViscosity;
-    // The drag: the force on the body, the towed tank's moving boundary and the channel's wall (whose
-    // bottom, the belt, is the moving boundary there).
-    s.measureForceOn = L.channel ? ParticleType::Wall : ParticleType::Body;
+    s.measureForceOn = L.hullType(); // the drag
     applyCommonOverrides(o, setup);
 
     const TaitEos eos = s.eos;

@@ -66,6 +66,9 @@ struct TransomLayout {
     // The speed of the simulation's frame in the tank's at time t: the body's (channel) or 0 (towed)
     // [m/s]; a particle's velocity in the tank's frame is its velocity plus this in x.
     double frameSpeed(double t) const { return channel ? bodySpeed(t) : 0.0; }
+    // The body's particles: the towed tank's moving boundary (Body), the channel's wall (Wall; its
+    // bottom, the belt, is the moving boundary there).
+    ParticleType hullType() const { return channel ? ParticleType::Wall : ParticleType::Body; }
 };
 
 TransomLayout transomLayout(const TransomParams& p);

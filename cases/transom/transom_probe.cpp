@@ -161,8 +161,7 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
     const ParticleSet& ps = sim.particles();
     const neighbors::Box& box = sim.settings().domain;
     const double xt = layout_.transomX(sim.time());
-    // The body is the towed tank's moving boundary and the channel's wall (its bottom is the belt).
-    const ParticleType hull = layout_.channel ? ParticleType::Wall : ParticleType::Body;
+    const ParticleType hull = layout_.hullType();
     for (int a = 0; a < ps.size(); ++a) {
         const Vec& x = ps.r[a];
         if (ps.type[a] == hull)
