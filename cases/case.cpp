@@ -72,6 +72,7 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
         s.wallRepulsion = 0.0;
         s.shifting = 0.0;
         s.shiftNearSurface = ShiftNearSurface::Dropped;
+        s.densityDiffusion = 0.0;
     }
     s.alpha = checkedOption(o.alpha, "--alpha", 0.0, 10.0, s.alpha);
     s.boundaryViscosity =
@@ -90,6 +91,8 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     s.wallRepulsion = checkedOption(o.wallRepulsion, "--wall-repulsion", 0.0, 1e6, s.wallRepulsion);
     s.shifting = checkedOption(o.shifting, "--shifting", 0.0, 1.0, s.shifting);
     if (o.shiftingSurface) s.shiftNearSurface = *o.shiftingSurface;
+    s.densityDiffusion =
+        checkedOption(o.densityDiffusion, "--density-diffusion", 0.0, 1.0, s.densityDiffusion);
     if (o.filterInterval) {
         if (*o.filterInterval < 0) throw std::invalid_argument("--filter-interval must be >= 0 steps");
         s.filterInterval = *o.filterInterval;

@@ -28,7 +28,8 @@ namespace sph::cases {
 enum class Scheme {
     Case,  // the case's own choices (the transom's: cases/transom/README.md)
     Paper, // the paper's model: dynamic boundary particles with density >= rho0, the artificial viscosity
-           // against walls as between fluid particles (no-slip), no wall repulsion, no particle shifting
+           // against walls as between fluid particles (no-slip), no wall repulsion, no particle shifting, no
+           // density diffusion
 };
 std::string toString(Scheme s);
 // Every scheme by its toString name, for the command line.
@@ -63,14 +64,15 @@ struct RunOverrides {
     std::optional<double> shifting;      // particle shifting coefficient A [-], 0 = off
     // what shifting does within the kernel support of the free surface
     std::optional<ShiftNearSurface> shiftingSurface;
-    bool paperResolution = false;  // --resolution paper (cases that have one)
-    std::optional<double> froude;  // transom: Fn_T [-]
-    std::optional<double> draft;   // transom: T [m]
-    std::optional<double> ramp;    // transom: speed ramp [T / U]
-    std::optional<double> window;  // transom: travel during the averaging window [lambda0]
-    std::optional<double> develop; // transom: travel after the ramp before the window [lambda0]
-    std::optional<double> depth;   // transom: water depth [lambda0]
-    std::optional<Tank> tank;      // transom: towed tank or open channel
+    std::optional<double> densityDiffusion; // density diffusion coefficient delta [-], 0 = off
+    bool paperResolution = false;           // --resolution paper (cases that have one)
+    std::optional<double> froude;           // transom: Fn_T [-]
+    std::optional<double> draft;            // transom: T [m]
+    std::optional<double> ramp;             // transom: speed ramp [T / U]
+    std::optional<double> window;           // transom: travel during the averaging window [lambda0]
+    std::optional<double> develop;          // transom: travel after the ramp before the window [lambda0]
+    std::optional<double> depth;            // transom: water depth [lambda0]
+    std::optional<Tank> tank;               // transom: towed tank or open channel
 };
 
 // Something a case records while it runs (front position, wave cuts, ...), in CSV in the output folder.

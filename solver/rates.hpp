@@ -128,7 +128,8 @@ inline PairContext pairOf(const PairSources& s, const Kernel& kernel, const Dest
                        F * rx,
                        F * ry,
                        2.0 * (r2 + s.eta2) * D,
-                       s.h * (vx * rx + vy * ry) * rhoSum * D};
+                       s.h * (vx * rx + vy * ry) * rhoSum * D,
+                       2.0 * D};
 }
 
 // Runs the terms over the neighbours list[0..count) of particle d.a, kLanes at a time. The list is padded

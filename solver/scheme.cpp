@@ -1,9 +1,10 @@
-// Instantiates the rates pass for each combination of viscosity model, XSPH, wall-repulsion and shifting
-// switches and wall coupling.
+// Instantiates the rates pass for each combination of viscosity model, XSPH, wall-repulsion, shifting and
+// density-diffusion switches and wall coupling.
 #include "solver/scheme.hpp"
 
 #include "solver/artificial_viscosity.hpp"
 #include "solver/continuity.hpp"
+#include "solver/density_diffusion.hpp"
 #include "solver/momentum.hpp"
 #include "solver/particle_shifting.hpp"
 #include "solver/rates.hpp"
@@ -39,6 +40,7 @@ struct FluidOptions {
     XsphMode xsph;
     bool repulsion;
     bool shifting;
+    bool diffusion;
     PairLoop pairLoop;
 };
 
@@ -56,8 +58,9 @@ void symmetric(ParticleSet& ps, const NeighborSearch& nbrs, const CubicSplineKer
 
 // Boundary particles: continuity with the dynamic boundary; nothing with the extrapolated wall pressure,
 // whose pass sets their pressure before the rates. Fluid particles: continuity, momentum, XSPH if on,
-// the signal speed, the wall repulsion if on, and the shifting sums if on.
-template <class Viscosity, XsphMode xsph, bool withRepulsion, bool withShifting, WallCoupling coupling>
+// the signal speed, the wall repulsion if on, the shifting sums if on, and the density diffusion if on.
+template <class Viscosity, XsphMode xsph, bool withRepulsion, bool withShifting, bool withDiffusion,
+          WallCoupling coupling>
 RatesFunction ratesFor(PairLoop pairLoop) {
     constexpr bool dynamicBoundary =
         coupling == WallCoupling::DynamicFloored || coupling == WallCoupling::Dynamic;
@@ -68,38 +71,50 @@ RatesFunction ratesFor(PairLoop pairLoop) {
         TermList<Continuity, Pressure, XsphMean<xsph == XsphMode::WithWalls>, SignalSpeed>>;
     using WithRepulsion =
         std::conditional_t<withRepulsion, typename Base::template With<WallRepulsion>, Base>;
-    using FluidTerms =
+    using WithShifting =
         std::conditional_t<withShifting, typename WithRepulsion::template With<ShiftingSums>, WithRepulsion>;
+    using FluidTerms =
+        std::conditional_t<withDiffusion, typename WithShifting::template With<DensityDiffusion>,
+                           WithShifting>;
     return pairLoop == PairLoop::Symmetric ? &symmetric<FluidTerms, BoundaryTerms>
                                            : &gather<FluidTerms, BoundaryTerms>;
 }
 
-template <class Viscosity, XsphMode xsph, bool withRepulsion, bool withShifting>
+template <class Viscosity, XsphMode xsph, bool withRepulsion, bool withShifting, bool withDiffusion>
 RatesFunction ratesFor(WallCoupling coupling, PairLoop pairLoop) {
     switch (coupling) {
     case WallCoupling::DynamicFloored:
-        return ratesFor<Viscosity, xsph, withRepulsion, withShifting, WallCoupling::DynamicFloored>(pairLoop);
+        return ratesFor<Viscosity, xsph, withRepulsion, withShifting, withDiffusion,
+                        WallCoupling::DynamicFloored>(pairLoop);
     case WallCoupling::Dynamic:
-        return ratesFor<Viscosity, xsph, withRepulsion, withShifting, WallCoupling::Dynamic>(pairLoop);
-    case WallCoupling::ExtrapolatedFloored:
-        return ratesFor<Viscosity, xsph, withRepulsion, withShifting, WallCoupling::ExtrapolatedFloored>(
+        return ratesFor<Viscosity, xsph, withRepulsion, withShifting, withDiffusion, WallCoupling::Dynamic>(
             pairLoop);
+    case WallCoupling::ExtrapolatedFloored:
+        return ratesFor<Viscosity, xsph, withRepulsion, withShifting, withDiffusion,
+                        WallCoupling::ExtrapolatedFloored>(pairLoop);
     case WallCoupling::Extrapolated:
         break;
     }
-    return ratesFor<Viscosity, xsph, withRepulsion, withShifting, WallCoupling::Extrapolated>(pairLoop);
+    return ratesFor<Viscosity, xsph, withRepulsion, withShifting, withDiffusion, WallCoupling::Extrapolated>(
+        pairLoop);
+}
+
+template <class Viscosity, XsphMode xsph, bool withRepulsion, bool withShifting>
+RatesFunction ratesFor(const FluidOptions& f, WallCoupling coupling) {
+    return f.diffusion ? ratesFor<Viscosity, xsph, withRepulsion, withShifting, true>(coupling, f.pairLoop)
+                       : ratesFor<Viscosity, xsph, withRepulsion, withShifting, false>(coupling, f.pairLoop);
 }
 
 template <class Viscosity, XsphMode xsph, bool withRepulsion>
-RatesFunction ratesFor(bool withShifting, WallCoupling coupling, PairLoop pairLoop) {
-    return withShifting ? ratesFor<Viscosity, xsph, withRepulsion, true>(coupling, pairLoop)
-                        : ratesFor<Viscosity, xsph, withRepulsion, false>(coupling, pairLoop);
+RatesFunction ratesFor(const FluidOptions& f, WallCoupling coupling) {
+    return f.shifting ? ratesFor<Viscosity, xsph, withRepulsion, true>(f, coupling)
+                      : ratesFor<Viscosity, xsph, withRepulsion, false>(f, coupling);
 }
 
 template <class Viscosity, XsphMode xsph>
 RatesFunction ratesFor(const FluidOptions& f, WallCoupling coupling) {
-    return f.repulsion ? ratesFor<Viscosity, xsph, true>(f.shifting, coupling, f.pairLoop)
-                       : ratesFor<Viscosity, xsph, false>(f.shifting, coupling, f.pairLoop);
+    return f.repulsion ? ratesFor<Viscosity, xsph, true>(f, coupling)
+                       : ratesFor<Viscosity, xsph, false>(f, coupling);
 }
 
 template <class Viscosity> RatesFunction ratesFor(const FluidOptions& f, WallCoupling coupling) {
@@ -120,7 +135,8 @@ RatesFunction selectRatesFunction(const SolverSettings& s) {
     const XsphMode xsph = s.eps == 0.0         ? XsphMode::Off
                           : s.xsphAgainstWalls ? XsphMode::WithWalls
                                                : XsphMode::FluidOnly;
-    const FluidOptions fluid{xsph, s.wallRepulsion != 0.0, s.shifting != 0.0, s.pairLoop};
+    const FluidOptions fluid{xsph, s.wallRepulsion != 0.0, s.shifting != 0.0, s.densityDiffusion != 0.0,
+                             s.pairLoop};
     const bool dynamic = hasContinuity(s.boundary);
     const WallCoupling coupling =
         dynamic ? (s.boundaryDensityFloor ? WallCoupling::DynamicFloored : WallCoupling::Dynamic)

@@ -67,6 +67,9 @@ struct SolverSettings {
     // (solver/particle_shifting.hpp): the coefficient A [-]; 0 = off (its sums are left out of the pass).
     Real shifting = 0.0;
     ShiftNearSurface shiftNearSurface = ShiftNearSurface::Dropped;
+    // Density diffusion between fluid particles (delta-SPH, hydrostatic-consistent:
+    // solver/density_diffusion.hpp): the coefficient delta [-]; 0 = off (the term is left out of the pass).
+    Real densityDiffusion = 0.0;
     neighbors::Box domain{Vec::Zero(), Vec::Ones()}; // box of the neighbour grid [m]
     PairLoop pairLoop = PairLoop::Symmetric;
     // The particles whose neighbours' force each rates pass sums (Simulation::forceOn: a body's drag,

@@ -31,6 +31,7 @@ Simulation::Simulation(ParticleSet particles, const SolverSettings& settings,
     params_.eps = settings.eps;
     params_.repulsionD = settings.wallRepulsion;
     params_.repulsionR0sq = kWallRepulsionRange * kWallRepulsionRange * settings.dx * settings.dx;
+    params_.diffusion = 2.0 * settings.densityDiffusion * params_.h * settings.eos.c0;
     rebuildGrid(false);
     updateDerived(time_);
 }
@@ -73,6 +74,7 @@ void Simulation::updateDerived(Real t) {
 
 void Simulation::evaluateRates(Real t) {
     params_.gravity = gravityAt(t);
+    params_.hydrostatic = settings_.eos.rho0 / (settings_.eos.c0 * settings_.eos.c0) * params_.gravity;
     const Vec bodyAcceleration = motion_ ? motion_->acceleration(t) : Vec::Zero();
     if (settings_.boundary == BoundaryModel::PressureExtrapolation) {
         const PhaseTimer timer(profile_.wallPressure);

@@ -102,6 +102,12 @@ TEST(SymmetricRates, EqualGatherWithFlooredWallsShiftingAndNoXsph) {
     expectSymmetricEqualsGather(o);
 }
 
+TEST(SymmetricRates, EqualGatherWithDensityDiffusion) {
+    cases::RunOverrides o;
+    o.densityDiffusion = 0.1;
+    expectSymmetricEqualsGather(o);
+}
+
 TEST(SymmetricRates, WallsCarryTheWeightOfTheWaterAtRest) {
     // The reactions summed over the walls (Simulation::forceOn) are the water's force on them: at rest,
     // its weight down and nothing sideways. Tolerance 3%, VALIDATION.md section 1's for the pressure.

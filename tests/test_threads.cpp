@@ -66,3 +66,10 @@ TEST(Threads, ShiftingGivesBitwiseIdenticalParticles) {
     o.shifting = 0.08;
     expectBitwiseIdentical(o);
 }
+
+// Density diffusion on (one more term in the pass, on both sides of each pair).
+TEST(Threads, DensityDiffusionGivesBitwiseIdenticalParticles) {
+    cases::RunOverrides o;
+    o.densityDiffusion = 0.1;
+    expectBitwiseIdentical(o);
+}

@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
                    "case (the case's own; the transom's: walls that hold suction with a repulsion, free "
                    "slip, particle shifting, alpha 0.01) or paper (the paper's model: dynamic boundary "
                    "particles with density >= rho0, no-slip walls, no wall repulsion, no particle "
-                   "shifting; the transom's alpha 0.02); default case")
+                   "shifting, no density diffusion; the transom's alpha 0.02); default case")
         ->transform(sph::cases::choiceOf(sph::cases::schemesByName()));
     app.add_option("--alpha", o.alpha,
                    "Artificial viscosity coefficient alpha [-]; default: the case's (transom 0.01, dam break "
@@ -117,6 +117,11 @@ int main(int argc, char** argv) {
                    "there, Lind et al. 2012) or tangential (the shift's part along the surface, delta+-SPH, "
                    "Sun et al. 2017); default dropped")
         ->transform(sph::cases::choiceOf(sph::shiftNearSurfaceByName()));
+    app.add_option(
+        "--density-diffusion", o.densityDiffusion,
+        "Density diffusion between fluid particles, 2 delta h c0 times the Laplacian of the density "
+        "less its hydrostatic part (delta-SPH, Molteni & Colagrossi 2009, in the form of Fourtakas "
+        "et al. 2019): the coefficient delta [-], 0 = off; default 0 (delta-SPH uses 0.1)");
     app.add_option("--boundary-viscosity", o.boundaryViscosity,
                    "Factor on alpha between fluid and wall/body particles [-], 0 = free-slip walls; "
                    "default: the case's (transom 0, the others 1)");

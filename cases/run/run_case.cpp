@@ -115,6 +115,7 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "wall-repulsion = " << num(s.wallRepulsion) << "\n";
     out << "shifting = " << num(s.shifting) << "\n";
     out << "shifting-surface = \"" << toString(s.shiftNearSurface) << "\"\n";
+    out << "density-diffusion = " << num(s.densityDiffusion) << "\n";
     for (const auto& [key, value] : setup.configKeys) out << key << " = " << num(value) << "\n";
     for (const auto& [key, word] : setup.configWords) out << key << " = \"" << word << "\"\n";
     out << std::setprecision(6) << "# derived: dx = " << s.dx << " m, h = " << s.h()
