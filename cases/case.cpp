@@ -73,6 +73,7 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
         s.shifting = 0.0;
         s.shiftNearSurface = ShiftNearSurface::Dropped;
         s.densityDiffusion = 0.0;
+        s.tensionControl = false;
     }
     s.alpha = checkedOption(o.alpha, "--alpha", 0.0, 10.0, s.alpha);
     s.boundaryViscosity =
@@ -91,6 +92,10 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     s.wallRepulsion = checkedOption(o.wallRepulsion, "--wall-repulsion", 0.0, 1e6, s.wallRepulsion);
     s.shifting = checkedOption(o.shifting, "--shifting", 0.0, 1.0, s.shifting);
     if (o.shiftingSurface) s.shiftNearSurface = *o.shiftingSurface;
+    if (o.tensionControl) s.tensionControl = *o.tensionControl;
+    if (s.tensionControl && s.viscosity == ViscosityModel::None)
+        throw std::invalid_argument("--tension-control on: the tensile instability control is built for the "
+                                    "artificial viscosity, not --viscosity none");
     s.densityDiffusion =
         checkedOption(o.densityDiffusion, "--density-diffusion", 0.0, 1.0, s.densityDiffusion);
     if (o.filterInterval) {

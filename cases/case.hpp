@@ -29,7 +29,7 @@ enum class Scheme {
     Case,  // the case's own choices (the transom's: cases/transom/README.md)
     Paper, // the paper's model: dynamic boundary particles with density >= rho0, the artificial viscosity
            // against walls as between fluid particles (no-slip), no wall repulsion, no particle shifting, no
-           // density diffusion
+           // density diffusion, no tensile instability control
 };
 std::string toString(Scheme s);
 // Every scheme by its toString name, for the command line.
@@ -65,6 +65,7 @@ struct RunOverrides {
     // what shifting does within the kernel support of the free surface
     std::optional<ShiftNearSurface> shiftingSurface;
     std::optional<double> densityDiffusion; // density diffusion coefficient delta [-], 0 = off
+    std::optional<bool> tensionControl;     // the difference form of the pressure gradient in tension
     bool paperResolution = false;           // --resolution paper (cases that have one)
     std::optional<double> froude;           // transom: Fn_T [-]
     std::optional<double> draft;            // transom: T [m]

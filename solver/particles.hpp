@@ -32,6 +32,7 @@ struct ParticleSet {
     std::vector<Real> c;         // sound speed [m/s]
     std::vector<Real> pOverRho2; // P / rho^2 [m^2/s^2 / (kg/m^3)]
     std::vector<Real> wall; // 1 for a wall or body particle, 0 for fluid: the type as the pair loop reads it
+    std::vector<Real> bulk; // 1 for fluid away from its free surface (solver/tension_control.hpp), else 0
     // Rates.
     std::vector<Vec> dvdt;    // acceleration [m/s^2]
     std::vector<Vec> drdt;    // transport velocity (XSPH-corrected) [m/s]
@@ -55,6 +56,7 @@ struct ParticleSet {
         f("sound_speed", FieldRole::Scratch, s.c);
         f("p_over_rho2", FieldRole::Scratch, s.pOverRho2);
         f("wall", FieldRole::Scratch, s.wall);
+        f("bulk", FieldRole::Scratch, s.bulk);
         f("acceleration", FieldRole::Scratch, s.dvdt);
         f("transport_velocity", FieldRole::Scratch, s.drdt);
         f("density_rate", FieldRole::Scratch, s.drhodt);

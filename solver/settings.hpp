@@ -70,6 +70,9 @@ struct SolverSettings {
     // Density diffusion between fluid particles (delta-SPH, hydrostatic-consistent:
     // solver/density_diffusion.hpp): the coefficient delta [-]; 0 = off (the term is left out of the pass).
     Real densityDiffusion = 0.0;
+    // Tensile instability control (Sun et al. 2018, solver/momentum.hpp): a fluid particle in tension takes
+    // the pressure gradient of its fluid pairs in the difference form; off: the sum form everywhere.
+    bool tensionControl = false;
     neighbors::Box domain{Vec::Zero(), Vec::Ones()}; // box of the neighbour grid [m]
     PairLoop pairLoop = PairLoop::Symmetric;
     // The particles whose neighbours' force each rates pass sums (Simulation::forceOn: a body's drag,

@@ -3,6 +3,7 @@
 
 #include "solver/mls_filter.hpp"
 #include "solver/particle_shifting.hpp"
+#include "solver/tension_control.hpp"
 #include "solver/time_step.hpp"
 #include "solver/wall_pressure.hpp"
 
@@ -84,6 +85,10 @@ void Simulation::evaluateRates(Real t) {
         const PhaseTimer timer(profile_.wallPressure);
         raiseWallPressureToExtrapolated(ps_, grid_, kernel_, settings_.eos, params_.gravity,
                                         bodyAcceleration);
+    }
+    if (settings_.tensionControl) {
+        const PhaseTimer timer(profile_.rates);
+        markBulk(ps_, grid_, kernel_);
     }
     const PhaseTimer timer(profile_.rates);
     rates_(ps_, NeighborSearch{grid_, halfList_}, kernel_, params_);

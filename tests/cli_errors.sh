@@ -32,6 +32,8 @@ expect_error "--viscosity: must be one of artificial, none, got .laminar." --cas
 expect_error "--shifting-surface: must be one of dropped, tangential, got .normal." --case dam_break --shifting-surface normal
 expect_error "--scheme: must be one of case, paper, got .delta." --case dam_break --scheme delta
 expect_error "--xsph-walls: must be one of off, on, got .yes." --case dam_break --xsph-walls yes
+expect_error "--tension-control: must be one of off, on, got .1." --case dam_break --tension-control 1
+expect_error "tensile instability control is built for the artificial viscosity" --case dam_break --tension-control on --viscosity none
 expect_error "--develop must be in" --case transom --develop 0.1
 expect_error "--depth must be in" --case transom --depth 0.05
 expect_error "--tank: must be one of channel, towed, got .open." --case transom --tank open

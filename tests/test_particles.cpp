@@ -42,5 +42,5 @@ TEST(ParticleSet, EveryFieldHasTheParticleCount) {
         EXPECT_EQ(f.size(), 17u) << name;
         ++fields;
     });
-    EXPECT_EQ(fields, 19);
+    EXPECT_EQ(fields, 20);
 }

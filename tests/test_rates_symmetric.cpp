@@ -57,14 +57,21 @@ void expectSymmetricEqualsGather(cases::RunOverrides o) {
     EXPECT_LT(
         relativeDifference(n, [&](int a) { return std::pair(g.dvdt[a].y(), fluidOnly(s.dvdt[a], a).y()); }),
         tol);
-    // Action and reaction: the walls' reactions balance the pair forces on the fluid (round-off).
+    // Action and reaction: the walls' reactions balance the pair forces on the fluid (round-off); the
+    // tensile instability control gives that up between fluid particles in tension, by design.
     Vec total = Vec::Zero(), scale = Vec::Zero();
     for (int a = 0; a < n; ++a) {
         const Vec f = s.m[a] * (s.isFluid(a) ? Vec(s.dvdt[a] - gatherSettings.gravity) : s.dvdt[a]);
         total += f;
         scale += f.cwiseAbs();
     }
-    EXPECT_LT(total.norm(), 1e-12 * scale.norm());
+    if (!o.tensionControl.value_or(false)) {
+        EXPECT_LT(total.norm(), 1e-12 * scale.norm());
+    } else {
+        int controlled = 0; // the difference form is in use: fluid in tension away from the surface
+        for (int a = 0; a < n; ++a) controlled += s.bulk[a] == 1.0 && s.p[a] < 0.0 ? 1 : 0;
+        EXPECT_GT(controlled, 10);
+    }
     EXPECT_LT(relativeDifference(n, [&](int a) { return std::pair(g.drdt[a].x(), s.drdt[a].x()); }), tol);
     EXPECT_LT(relativeDifference(n, [&](int a) { return std::pair(g.drdt[a].y(), s.drdt[a].y()); }), tol);
     EXPECT_LT(relativeDifference(n, [&](int a) { return std::pair(g.muMax[a], s.muMax[a]); }), tol);
@@ -102,9 +109,10 @@ TEST(SymmetricRates, EqualGatherWithFlooredWallsShiftingAndNoXsph) {
     expectSymmetricEqualsGather(o);
 }
 
-TEST(SymmetricRates, EqualGatherWithDensityDiffusion) {
+TEST(SymmetricRates, EqualGatherWithDensityDiffusionAndTensionControl) {
     cases::RunOverrides o;
     o.densityDiffusion = 0.1;
+    o.tensionControl = true;
     expectSymmetricEqualsGather(o);
 }
 

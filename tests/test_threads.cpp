@@ -67,6 +67,13 @@ TEST(Threads, ShiftingGivesBitwiseIdenticalParticles) {
     expectBitwiseIdentical(o);
 }
 
+// The tensile instability control on (the pair's two sides differ in tension).
+TEST(Threads, TensionControlGivesBitwiseIdenticalParticles) {
+    cases::RunOverrides o;
+    o.tensionControl = true;
+    expectBitwiseIdentical(o);
+}
+
 // Density diffusion on (one more term in the pass, on both sides of each pair).
 TEST(Threads, DensityDiffusionGivesBitwiseIdenticalParticles) {
     cases::RunOverrides o;

@@ -92,12 +92,13 @@ int main(int argc, char** argv) {
     app.add_option("--end-time", o.endTime, "Simulated time to run [s]; default: the case's");
     app.add_option("--output-interval", o.outputInterval,
                    "Simulated time between frames [s]; default: the case's");
-    app.add_option("--scheme", o.scheme,
-                   "Physics choices applied together, before the single options below that refine them: "
-                   "case (the case's own; the transom's: walls that hold suction with a repulsion, free "
-                   "slip, particle shifting, alpha 0.01) or paper (the paper's model: dynamic boundary "
-                   "particles with density >= rho0, no-slip walls, no wall repulsion, no particle "
-                   "shifting, no density diffusion; the transom's alpha 0.02); default case")
+    app.add_option(
+           "--scheme", o.scheme,
+           "Physics choices applied together, before the single options below that refine them: "
+           "case (the case's own; the transom's: walls that hold suction with a repulsion, free "
+           "slip, particle shifting, alpha 0.01) or paper (the paper's model: dynamic boundary "
+           "particles with density >= rho0, no-slip walls, no wall repulsion, no particle "
+           "shifting, no density diffusion, no tension control; the transom's alpha 0.02); default case")
         ->transform(sph::cases::choiceOf(sph::cases::schemesByName()));
     app.add_option("--alpha", o.alpha,
                    "Artificial viscosity coefficient alpha [-]; default: the case's (transom 0.01, dam break "
@@ -149,6 +150,13 @@ int main(int argc, char** argv) {
            "on: a wall never pulls: a wall/body particle's pressure >= 0 (its density >= rho0) and the "
            "fluid's pair pressure term against it >= 0, not even fluid in tension; off: a wall holds "
            "suction; default: the case's")
+        ->transform(sph::cases::choiceOf(onOff));
+    app.add_option(
+           "--tension-control", o.tensionControl,
+           "on: a fluid particle in tension (P < 0) takes the pressure gradient of its fluid pairs in "
+           "the difference form, sum m_b (P_b - P_a) / rhobar^2 grad W, so that suction pulls no two "
+           "particles together (tensile instability control, Sun et al. 2018); off: the sum form "
+           "everywhere (the paper's); default: the case's")
         ->transform(sph::cases::choiceOf(onOff));
     app.add_option("--xsph-walls", o.xsphWalls,
                    "on: wall and body particles take part in the fluid's XSPH mean (the paper's); off: the "

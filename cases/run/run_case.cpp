@@ -116,6 +116,7 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "shifting = " << num(s.shifting) << "\n";
     out << "shifting-surface = \"" << toString(s.shiftNearSurface) << "\"\n";
     out << "density-diffusion = " << num(s.densityDiffusion) << "\n";
+    out << "tension-control = \"" << (s.tensionControl ? "on" : "off") << "\"\n";
     for (const auto& [key, value] : setup.configKeys) out << key << " = " << num(value) << "\n";
     for (const auto& [key, word] : setup.configWords) out << key << " = \"" << word << "\"\n";
     out << std::setprecision(6) << "# derived: dx = " << s.dx << " m, h = " << s.h()
