@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages sph_omp needs, only those missing (fast when all are present).
 set -euo pipefail
-packages=(g++ make cmake libeigen3-dev libvtk9-dev libcli11-dev libgtest-dev libbenchmark-dev gnuplot-nox)
+packages=(g++ make cmake libeigen3-dev libvtk9-dev libcli11-dev libgtest-dev libbenchmark-dev gnuplot-nox python3)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -44,3 +44,8 @@ set_tests_properties(error_vs_runtime_quick PROPERTIES LABELS convergence ENVIRO
 add_test(NAME benchmark_quick COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_check.sh $<TARGET_FILE:sph_benchmark>
                                       ${CMAKE_CURRENT_BINARY_DIR}/benchmark_quick)
 set_tests_properties(benchmark_quick PROPERTIES LABELS smoke)
+
+# The convergence table's grid convergence index against series whose order and limit are known.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME convergence_gci COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/convergence_check.py)
+set_tests_properties(convergence_gci PROPERTIES LABELS unit)

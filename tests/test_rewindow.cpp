@@ -10,6 +10,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -64,6 +66,13 @@ TEST(Rewindow, RunsOwnWindowGivesTheProbesStatistics) {
     const cases::RecordedTransomRun run = cases::readTransomRun(r.dir);
     EXPECT_NEAR(run.developOfRun(), 0.02, 1e-9);
     EXPECT_NEAR(run.windowOfRun(), 0.04, 1e-9);
+    // The run's gravity and density, as its metrics.csv wrote them (the drag's scale rho g T^2).
+    std::ifstream metrics(r.dir / "metrics.csv");
+    const std::string text((std::istreambuf_iterator<char>(metrics)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("\ngravity_m_per_s2,9.81\n"), std::string::npos);
+    EXPECT_NE(text.find("\nrho0_kg_per_m3,1000\n"), std::string::npos);
+    EXPECT_EQ(run.g, 9.81);
+    EXPECT_EQ(run.rho0, 1000.0);
     const cases::WindowStatistics w = cases::statisticsOver(run, run.startAfter(0.02), run.windowEnd);
     ASSERT_GT(r.results.windowSamples, 20);
     EXPECT_EQ(w.windowSamples, r.results.windowSamples);
@@ -75,6 +84,8 @@ TEST(Rewindow, RunsOwnWindowGivesTheProbesStatistics) {
     EXPECT_EQ(w.crests.found, r.results.crests.found);
     expectClose(w.crests.a1, r.results.crests.a1, "a1");
     expectClose(w.crests.maxRms, r.results.crests.maxRms, "max RMS");
+    expectClose(w.crests.slope1, r.results.crests.slope1, "slope of the first crest");
+    expectClose(w.crests.slope2, r.results.crests.slope2, "slope of the second crest");
     expectClose(w.halves.first.a1, r.results.halves.first.a1, "a1 of the first half");
     EXPECT_EQ(w.dryFraction, r.results.dryFraction);
     expectClose(w.meanWettedHeight, r.results.meanWettedHeight, "wetted height");

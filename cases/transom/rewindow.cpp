@@ -47,6 +47,9 @@ RecordedTransomRun readTransomRun(const std::filesystem::path& dir) {
     run.T = metric(m, "draft_m", metricsFile);
     run.U = metric(m, "speed_m_per_s", metricsFile);
     run.lambda0 = metric(m, "lambda0_m", metricsFile);
+    // Runs before 2026-12-17 (session 15) did not write these two: they ran at 9.81 and 1000.
+    if (m.count("gravity_m_per_s2")) run.g = m.at("gravity_m_per_s2");
+    if (m.count("rho0_kg_per_m3")) run.rho0 = m.at("rho0_kg_per_m3");
     run.rampTime = metric(m, "ramp_time_s", metricsFile);
     run.windowStart = metric(m, "window_start_s", metricsFile);
     run.windowEnd = metric(m, "window_end_s", metricsFile);

@@ -12,6 +12,7 @@ namespace sph::cases {
 struct RecordedTransomRun {
     double T = 0, U = 0, lambda0 = 0;      // draft [m], speed [m/s], 2 pi U^2 / g [m]
     double g = 9.81;                       // the layout's gravity [m/s^2]
+    double rho0 = 1000.0;                  // the water's reference density [kg/m^3]
     double rampTime = 0;                   // [s]
     double windowStart = 0, windowEnd = 0; // the run's own window [s]
     std::vector<double> xi;                // the stations behind the transom [m]

@@ -214,6 +214,8 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
         {"draft_m", T},
         {"speed_m_per_s", layout_.U},
         {"lambda0_m", layout_.lambda0},
+        {"gravity_m_per_s2", layout_.g},
+        {"rho0_kg_per_m3", sim.settings().eos.rho0},
         {"ramp_time_s", layout_.rampTime},
         {"window_start_s", layout_.windowStart},
         {"window_end_s", layout_.endTime}};

@@ -25,7 +25,8 @@ void printRow(std::ostream& out, double develop, double window, double start, do
         << w.halves.second.lambda / l0 << ',' << c.maxRms / T << ',' << c.xiMaxRms / T << ',' << w.dryFraction
         << ',' << w.meanWettedHeight / T << ',' << w.bottomWettedFraction << ',' << w.bottomMeanGap / T << ','
         << w.upstream.level / T << ',' << w.upstream.speed / run.U << ','
-        << sph::cases::effectiveFroude(run.U, T, run.g, w.upstream) << '\n';
+        << sph::cases::effectiveFroude(run.U, T, run.g, w.upstream) << ',' << c.slope1 << ',' << c.slope2
+        << ',' << w.meanDrag / (run.rho0 * run.g * T * T) << '\n';
 }
 
 } // namespace
@@ -65,7 +66,8 @@ int main(int argc, char** argv) {
                  "a2_over_T,xi2_over_lambda0,trough_over_T,lambda_over_lambda0,"
                  "lambda_first_half_over_lambda0,lambda_second_half_over_lambda0,max_rms_over_T,"
                  "xi_max_rms_over_T,dry_fraction,mean_wetted_height_over_T,bottom_wetted_fraction,"
-                 "bottom_mean_gap_over_T,upstream_level_over_T,upstream_speed_over_U,effective_froude\n";
+                 "bottom_mean_gap_over_T,upstream_level_over_T,upstream_speed_over_U,effective_froude,"
+                 "slope1,slope2,drag_over_rho_g_T2\n";
         for (double develop : develops) {
             const double start = run.startAfter(develop);
             const double end = start + window * run.lambda0 / run.U;
