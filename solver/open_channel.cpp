@@ -8,28 +8,52 @@
 
 namespace sph {
 
-Real OpenChannel::outflowLevel(const ParticleSet& ps) const {
-    const Real length = dampingEnd - outflowX;
+namespace {
+
+// The water's mean level over [x0, x1) above the undisturbed depth: the fluid particles' area (dx^2
+// each) weighted by sin^2 across the zone (whose integral is (x1 - x0) / 2), in index order, so the sum
+// is the same at any thread count.
+Real levelOver(const ParticleSet& ps, Real x0, Real x1, Real dx, Real depth) {
+    const Real length = x1 - x0;
     Real area = 0.0;
-    for (int a = 0; a < ps.size(); ++a) { // in index order: the same sum at any thread count
+    for (int a = 0; a < ps.size(); ++a) {
         const Real x = ps.r[a].x();
-        if (!ps.isFluid(a) || x < outflowX || x >= dampingEnd) continue;
-        const Real s = std::sin(M_PI * (x - outflowX) / length);
+        if (!ps.isFluid(a) || x < x0 || x >= x1) continue;
+        const Real s = std::sin(M_PI * (x - x0) / length);
         area += s * s;
     }
-    return area * dx * dx / (0.5 * length) - depth; // the weight's integral is length / 2
+    return area * dx * dx / (0.5 * length) - depth;
+}
+
+// The stream's velocity u plus sqrt(g / d) eta along it.
+Vec withLongWave(const Vec& u, Real gravity, Real depth, Real eta) {
+    const Real speed = u.norm();
+    if (speed == 0.0) return u;
+    return u + std::sqrt(gravity / depth) * eta * u / speed;
+}
+
+} // namespace
+
+Real OpenChannel::outflowLevel(const ParticleSet& ps) const {
+    return levelOver(ps, outflowX, dampingEnd, dx, depth);
+}
+
+Real OpenChannel::inflowLevel(const ParticleSet& ps) const {
+    return inflowZone > 0.0 ? levelOver(ps, inflowX - inflowZone, inflowX, dx, depth) : 0.0;
 }
 
 Vec OpenChannel::outflowVelocity(Real t) const {
-    const Vec u = stream.velocity(t);
-    const Real speed = u.norm();
-    if (speed == 0.0) return u;
-    return u + std::sqrt(gravity / depth) * outflowLevel_ * u / speed;
+    return withLongWave(stream.velocity(t), gravity, depth, outflowLevel_);
+}
+
+Vec OpenChannel::inflowVelocity(Real t) const {
+    return withLongWave(stream.velocity(t), gravity, depth, -inflowLevel_);
 }
 
 void OpenChannel::exchange(ParticleSet& ps, Real t) {
     const int n = ps.size();
     outflowLevel_ = outflowLevel(ps);
+    inflowLevel_ = inflowLevel(ps);
     const Vec u = outflowVelocity(t);
     const Real middle = 0.5 * (inflowX + outflowX); // inflow buffer upstream of it, outflow downstream
     std::vector<int> keep;
@@ -83,7 +107,7 @@ void OpenChannel::exchange(ParticleSet& ps, Real t) {
 }
 
 void OpenChannel::applyBufferVelocity(ParticleSet& ps, Real t) const {
-    const Vec in = stream.velocity(t);
+    const Vec in = inflowVelocity(t);
     const Vec out = outflowVelocity(t);
     const Real middle = 0.5 * (inflowX + outflowX);
     const int n = ps.size();

@@ -16,9 +16,12 @@
 // - The outflow lets long waves out: its velocity is the stream's plus sqrt(g / d) eta along the stream,
 //   eta the water's mean level over the damping zone (Sommerfeld's condition for a long wave leaving,
 //   u' = c eta / d with c = sqrt(g d)); a fixed outflow velocity would send them back up the channel. In
-//   a steady state eta = 0: the outflow carries the inflow's volume. (It does not bring down the water
-//   that piles up ahead of the transom's bow: the inflow, whose velocity is fixed, holds that in, as the
-//   towed tank's far wall does; cases/transom/README.md.)
+//   a steady state eta = 0: the outflow carries the inflow's volume.
+// - With an inflow zone (inflowZone > 0) the inflow lets long waves out upstream as well: its velocity is
+//   the stream's less sqrt(g / d) eta_in along it, eta_in the level over the zone just downstream of
+//   inflowX (the same condition for a long wave running upstream). A fixed inflow velocity holds in the
+//   water that a body's drag pushes ahead of it, as the towed tank's far wall does (cases/transom/
+//   README.md); the buffer's own particles stay at the still level.
 // - The bottom's particles (type Body, moved by the case's PrescribedMotion at the stream's velocity) are
 //   a belt: one that passes beltStart moves forward by beltLength.
 // - The frame is the body's: while the stream speeds up, the fluid feels the frame's force d stream / dt.
@@ -43,6 +46,8 @@ struct OpenChannel {
     Real depth = 0.0;        // the undisturbed water's depth d [m]
     Real gravity = 9.81;     // g [m/s^2]
     Real dx = 0.0;           // the particles' spacing: a fluid particle stands for dx^2 of water [m]
+    Real inflowZone = 0.0;   // length of the zone [inflowX - it, inflowX] whose level the inflow answers;
+                             // 0: the inflow's velocity is the stream's [m]
 
     // The frame's force per unit mass at time t: d stream / dt [m/s^2].
     Vec frameForce(Real t) const { return stream.acceleration(t); }
@@ -50,18 +55,23 @@ struct OpenChannel {
     // copies W upstream, buffer); fluid that crossed outflowX becomes outflow buffer at the outflow's
     // velocity; buffer particles past outflowX - W are dropped; belt particles past beltStart move forward.
     void exchange(ParticleSet& ps, Real t);
-    // Sets the inflow buffer's velocity to the stream's at t, the outflow buffer's to outflowVelocity(t).
+    // Sets the inflow buffer's velocity to inflowVelocity(t), the outflow buffer's to outflowVelocity(t).
     void applyBufferVelocity(ParticleSet& ps, Real t) const;
     // Relaxes the fluid's velocity toward outflowVelocity(t) over the damping zone for a step of dt.
     void damp(ParticleSet& ps, Real t, Real dt) const;
     // The water's mean level over the damping zone above the undisturbed one [m]: the fluid particles'
     // area (dx^2 each) weighted by sin^2 across the zone, so that a particle's crossing changes it smoothly.
     Real outflowLevel(const ParticleSet& ps) const;
+    // The same over the inflow zone [inflowX - inflowZone, inflowX]; 0 without a zone.
+    Real inflowLevel(const ParticleSet& ps) const;
     // The stream's velocity at t plus sqrt(g / d) times the latest exchange's outflow level, along it.
     Vec outflowVelocity(Real t) const;
+    // The stream's velocity at t less sqrt(g / d) times the latest exchange's inflow level, along it.
+    Vec inflowVelocity(Real t) const;
 
   private:
     Real outflowLevel_ = 0.0; // measured at the start of each step, by exchange()
+    Real inflowLevel_ = 0.0;  // the same
 };
 
 } // namespace sph

@@ -130,12 +130,40 @@ TEST(OpenChannel, OutflowLevelIsTheWatersMeanLevelOverTheDampingZone) {
     EXPECT_NEAR(c.channel.outflowVelocity(1.0).x(), -c.U - std::sqrt(9.81 / c.depth) * c.dx, 1e-3);
 }
 
-TEST(OpenChannel, UniformStreamKeepsItsLevelSpeedAndPressure) {
+TEST(OpenChannel, InflowAnswersTheLevelOverItsZone) {
+    ChannelCase c;
+    c.channel.inflowZone = 1.0;
+    EXPECT_NEAR(c.channel.inflowLevel(c.particles), 0.0, 1e-3 * c.dx); // the lattice at the still level
+    ParticleSet raised = c.particles;
+    for (int i = 0; i < 25; ++i) // one more row over the inflow zone [3, 4]: the level rises by dx
+        raised.add(Vec(c.length - (i + 0.5) * c.dx, 0.5 * c.dx), Vec::Zero(), 1000.0, 1000.0 * c.dx * c.dx,
+                   ParticleType::Fluid);
+    EXPECT_NEAR(c.channel.inflowLevel(raised), c.dx, 1e-3 * c.dx);
+    EXPECT_NEAR(c.channel.outflowLevel(raised), 0.0, 1e-3 * c.dx) << "the outflow's zone is not the inflow's";
+    // A long wave leaving upstream: the inflow runs slower by sqrt(g / d) eta after an exchange, and its
+    // buffer takes that velocity.
+    c.channel.exchange(raised, 1.0);
+    const Real expected = -c.U + std::sqrt(9.81 / c.depth) * c.dx;
+    EXPECT_NEAR(c.channel.inflowVelocity(1.0).x(), expected, 1e-3);
+    c.channel.applyBufferVelocity(raised, 1.0);
+    for (int a = 0; a < raised.size(); ++a)
+        if (raised.type[a] == ParticleType::Buffer && raised.r[a].x() > c.length)
+            EXPECT_NEAR(raised.v[a].x(), expected, 1e-3);
+    // Without a zone the inflow is the stream's, whatever the level.
+    c.channel.inflowZone = 0.0;
+    c.channel.exchange(raised, 1.0);
+    EXPECT_EQ(c.channel.inflowVelocity(1.0), c.channel.stream.velocity(1.0));
+}
+
+namespace {
+
+void expectUniformStreamKeepsItsLevelSpeedAndPressure(Real inflowZone) {
     // Exact: the stream stays uniform, at the still level, the speed U and hydrostatic pressure.
     // Tolerances (proposed, VALIDATION.md section 1's): pressure and speed within 3%, the RMS vertical
     // speed within 3% of U (the particles' own noise; one particle may reach about 5%), the level within
     // one dx, and the fluid's particles within 3% of the start's.
     ChannelCase c;
+    c.channel.inflowZone = inflowZone;
     Simulation sim = c.simulation();
     int fluidAtStart = 0;
     for (int a = 0; a < c.particles.size(); ++a) fluidAtStart += c.particles.isFluid(a);
@@ -173,6 +201,18 @@ TEST(OpenChannel, UniformStreamKeepsItsLevelSpeedAndPressure) {
     const Real pExact = 1000.0 * 9.81 * (0.0 - yMean);
     EXPECT_NEAR(pBottom / bottomCount, pExact, 0.03 * pExact);
     EXPECT_NEAR(fluid, fluidAtStart, 0.03 * fluidAtStart);
+}
+
+} // namespace
+
+TEST(OpenChannel, UniformStreamKeepsItsLevelSpeedAndPressure) {
+    expectUniformStreamKeepsItsLevelSpeedAndPressure(0.0);
+}
+
+// The same with the inflow answering the level over its last metre (no long wave to let out: the same
+// stream).
+TEST(OpenChannel, UniformStreamKeepsItsLevelWithTheInflowLettingWavesOut) {
+    expectUniformStreamKeepsItsLevelSpeedAndPressure(1.0);
 }
 
 TEST(OpenChannel, OneAndTwoThreadsGiveBitwiseIdenticalParticles) {

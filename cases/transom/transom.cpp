@@ -129,6 +129,9 @@ void addOpenChannel(CaseSetup& setup, const TransomParams& p, const TransomLayou
     c.depth = L.depth;
     c.gravity = L.g;
     c.dx = L.dx;
+    // The inflow lets out the long wave the body's drag sends upstream, answering the level over one
+    // depth of water downstream of it (long waves are many depths long).
+    c.inflowZone = L.depth;
     setup.motion = c.stream; // the belt
     setup.channel = c;
     // The speed in the tank's frame, for the render (the simulation's velocities are the body's frame's).
