@@ -2,6 +2,7 @@
 #include "cases/case.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -72,6 +73,7 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
         s.wallRepulsion = 0.0;
         s.shifting = 0.0;
         s.shiftNearSurface = ShiftNearSurface::Dropped;
+        s.shiftingMaxPressure = std::numeric_limits<double>::infinity();
         s.densityDiffusion = 0.0;
         s.tensionControl = false;
     }
@@ -92,6 +94,8 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     s.wallRepulsion = checkedOption(o.wallRepulsion, "--wall-repulsion", 0.0, 1e6, s.wallRepulsion);
     s.shifting = checkedOption(o.shifting, "--shifting", 0.0, 1.0, s.shifting);
     if (o.shiftingSurface) s.shiftNearSurface = *o.shiftingSurface;
+    s.shiftingMaxPressure = checkedOption(o.shiftingMaxPressure, "--shifting-max-pressure", -1e12, 1e12,
+                                          s.shiftingMaxPressure, "Pa");
     if (o.tensionControl) s.tensionControl = *o.tensionControl;
     if (s.tensionControl && s.viscosity == ViscosityModel::None)
         throw std::invalid_argument("--tension-control on: the tensile instability control is built for the "

@@ -64,16 +64,17 @@ struct RunOverrides {
     std::optional<double> shifting;      // particle shifting coefficient A [-], 0 = off
     // what shifting does within the kernel support of the free surface
     std::optional<ShiftNearSurface> shiftingSurface;
-    std::optional<double> densityDiffusion; // density diffusion coefficient delta [-], 0 = off
-    std::optional<bool> tensionControl;     // the difference form of the pressure gradient in tension
-    bool paperResolution = false;           // --resolution paper (cases that have one)
-    std::optional<double> froude;           // transom: Fn_T [-]
-    std::optional<double> draft;            // transom: T [m]
-    std::optional<double> ramp;             // transom: speed ramp [T / U]
-    std::optional<double> window;           // transom: travel during the averaging window [lambda0]
-    std::optional<double> develop;          // transom: travel after the ramp before the window [lambda0]
-    std::optional<double> depth;            // transom: water depth [lambda0]
-    std::optional<Tank> tank;               // transom: towed tank or open channel
+    std::optional<double> shiftingMaxPressure; // only fluid below this pressure is shifted [Pa]
+    std::optional<double> densityDiffusion;    // density diffusion coefficient delta [-], 0 = off
+    std::optional<bool> tensionControl;        // the difference form of the pressure gradient in tension
+    bool paperResolution = false;              // --resolution paper (cases that have one)
+    std::optional<double> froude;              // transom: Fn_T [-]
+    std::optional<double> draft;               // transom: T [m]
+    std::optional<double> ramp;                // transom: speed ramp [T / U]
+    std::optional<double> window;              // transom: travel during the averaging window [lambda0]
+    std::optional<double> develop;             // transom: travel after the ramp before the window [lambda0]
+    std::optional<double> depth;               // transom: water depth [lambda0]
+    std::optional<Tank> tank;                  // transom: towed tank or open channel
 };
 
 // Something a case records while it runs (front position, wave cuts, ...), in CSV in the output folder.

@@ -10,7 +10,8 @@ stdout, and one CSV row per metric with --csv):
   half recomputed from the run's eta.csv by sph_transom_window) as its statistical error;
 - for the three finest resolutions, if their refinement ratio is constant: Roache's grid convergence
   index with the safety factor 1.25 of ITTC 7.5-03-01-01 (three grids). R = e21 / e32 with e21 = f1 - f2
-  and e32 = f2 - f3 (1 the finest); monotonic convergence when 0 < R < 1, then the observed order
+  and e32 = f2 - f3 (1 the finest); "unchanged at the two finest" when e21 = 0; monotonic convergence
+  when 0 < R < 1, then the observed order
   p = ln(e32 / e21) / ln r, the extrapolated value f1 + e21 / (r^p - 1) and GCI = 1.25 |e21 / f1| /
   (r^p - 1). Otherwise it says "oscillating" (R < 0) or "diverging" (R >= 1), and gives no GCI. A change
   e21 smaller than the finest run's halves' spread is marked: the resolution's effect is then within
@@ -64,8 +65,10 @@ def halves(tool, run):
 def gci(f1, f2, f3, r):
     """Roache's GCI of the finest of three grids at ratio r: (verdict, p, extrapolated, GCI [-])."""
     e21, e32 = f1 - f2, f2 - f3
+    if e21 == 0.0:
+        return "unchanged at the two finest", None, None, None
     if e32 == 0.0:
-        return ("unchanged" if e21 == 0.0 else "diverging"), None, None, None
+        return "diverging", None, None, None
     R = e21 / e32
     if R <= 0.0:
         return "oscillating", None, None, None

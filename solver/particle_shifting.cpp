@@ -38,7 +38,7 @@ SurfaceNearby surfaceNear(const ParticleSet& ps, const neighbors::CellGrid& grid
 } // namespace
 
 void shiftParticles(ParticleSet& ps, const neighbors::CellGrid& grid, Real radius, Real A, Real h,
-                    ShiftNearSurface nearSurface) {
+                    ShiftNearSurface nearSurface, Real maxPressure) {
     const int n = ps.size();
     const Real maxStep = kShiftingMaxStepOverH * h;
     const bool tangential = nearSurface == ShiftNearSurface::Tangential;
@@ -47,6 +47,7 @@ void shiftParticles(ParticleSet& ps, const neighbors::CellGrid& grid, Real radiu
     for (int a = 0; a < n; ++a) {
         if (!ps.isFluid(a) || (tangential && ps.divR[a] < kSplashDivR)) continue;
         if (!tangential && onFreeSurface(ps, a)) continue;
+        if (ps.p[a] >= maxPressure) continue;
         Vec shift = -A * h * h * ps.gradC[a];
         const SurfaceNearby surface = surfaceNear(ps, grid, radius * radius, a, tangential);
         if (surface.found) {

@@ -5,6 +5,8 @@
 #include "solver/pair.hpp"
 #include "solver/settings.hpp"
 
+#include <limits>
+
 namespace sph {
 
 // A fluid particle whose divergence of position is below this is on the free surface (2 in the bulk of
@@ -45,9 +47,10 @@ struct ShiftingSums {
 // happens: Dropped leaves the particle where it is; Tangential (delta+-SPH's surface treatment, Sun et
 // al. 2017) keeps the part of the shift along the surface, (I - n n) delta r, with n the outward normal
 // of the surface there (the kernel-weighted mean of -grad C over the free-surface particles within
-// `radius`), and leaves splashes (div r < kSplashDivR) alone. Uses the gradC and divR of the latest
-// rates pass and a grid valid for the current positions; velocities and densities are left as they are.
+// `radius`), and leaves splashes (div r < kSplashDivR) alone. A particle whose pressure is maxPressure
+// or more is not shifted. Uses the gradC and divR of the latest rates pass and a grid valid for the
+// current positions; velocities and densities are left as they are.
 void shiftParticles(ParticleSet& ps, const neighbors::CellGrid& grid, Real radius, Real A, Real h,
-                    ShiftNearSurface nearSurface);
+                    ShiftNearSurface nearSurface, Real maxPressure = std::numeric_limits<Real>::infinity());
 
 } // namespace sph

@@ -5,6 +5,7 @@
 #include "solver/equation_of_state.hpp"
 #include "solver/types.hpp"
 
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -67,6 +68,9 @@ struct SolverSettings {
     // (solver/particle_shifting.hpp): the coefficient A [-]; 0 = off (its sums are left out of the pass).
     Real shifting = 0.0;
     ShiftNearSurface shiftNearSurface = ShiftNearSurface::Dropped;
+    // Only fluid whose pressure is below this is shifted [Pa]: the shift as a cure of the tension where
+    // the water is near it; infinity: everywhere.
+    Real shiftingMaxPressure = std::numeric_limits<Real>::infinity();
     // Density diffusion between fluid particles (delta-SPH, hydrostatic-consistent:
     // solver/density_diffusion.hpp): the coefficient delta [-]; 0 = off (the term is left out of the pass).
     Real densityDiffusion = 0.0;

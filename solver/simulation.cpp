@@ -153,7 +153,7 @@ void Simulation::step() {
         ensureGrid();
         const PhaseTimer timer(profile_.integration);
         shiftParticles(ps_, grid_, kernel_.radius(), settings_.shifting, kernel_.h(),
-                       settings_.shiftNearSurface);
+                       settings_.shiftNearSurface, settings_.shiftingMaxPressure);
     }
 
     time_ += dt;

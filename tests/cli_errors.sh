@@ -26,6 +26,7 @@ expect_error "--boundary: must be one of combined, dynamic, extrapolated, got .m
 expect_error "boundary-viscosity" --case dam_break --boundary-viscosity -1
 expect_error "wall-repulsion" --case dam_break --wall-repulsion -1
 expect_error "shifting" --case dam_break --shifting -0.1
+expect_error "--shifting-max-pressure must be in" --case dam_break --shifting-max-pressure 1e13
 expect_error "--density-diffusion must be in \\[0, 1\\], got 2" --case dam_break --density-diffusion 2
 expect_error "--boundary-floor: must be one of off, on, got .maybe." --case dam_break --boundary-floor maybe
 expect_error "--viscosity: must be one of artificial, none, got .laminar." --case dam_break --viscosity laminar

@@ -28,5 +28,6 @@ expect(abs(extrapolated - 1.0) < 1e-12, "it extrapolates to 1 (%r)" % extrapolat
 expected = 1.25 * abs((f1 - f2) / f1) / (1.5 ** 2 - 1.0)
 expect(abs(index - expected) < 1e-12, "its GCI is Roache's %.6f (%r)" % (expected, index))
 expect(convergence.gci(1.0, 1.1, 1.05, 1.5)[0] == "oscillating", "a series that turns back oscillates")
+expect(convergence.gci(1.0, 1.0, 0.87, 1.5)[0] == "unchanged at the two finest", "no change at the finest two")
 expect(convergence.gci(1.0, 1.1, 1.15, 1.5)[0] == "diverging", "changes that grow toward the finest diverge")
 sys.exit(1 if failures else 0)

@@ -115,6 +115,8 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "wall-repulsion = " << num(s.wallRepulsion) << "\n";
     out << "shifting = " << num(s.shifting) << "\n";
     out << "shifting-surface = \"" << toString(s.shiftNearSurface) << "\"\n";
+    if (std::isfinite(s.shiftingMaxPressure)) // infinity, the default, is left out
+        out << "shifting-max-pressure = " << num(s.shiftingMaxPressure) << "\n";
     out << "density-diffusion = " << num(s.densityDiffusion) << "\n";
     out << "tension-control = \"" << (s.tensionControl ? "on" : "off") << "\"\n";
     for (const auto& [key, value] : setup.configKeys) out << key << " = " << num(value) << "\n";
