@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 using namespace sph;
 using namespace sph::test;
@@ -31,12 +32,13 @@ int centreId() {
 struct Shifted {
     ParticleSet before, after;
 };
-Shifted shifted(const ParticleSet& ps, Real A, ShiftNearSurface near = ShiftNearSurface::Dropped) {
+Shifted shifted(const ParticleSet& ps, Real A, ShiftNearSurface near = ShiftNearSurface::Dropped,
+                Real maxPressure = std::numeric_limits<Real>::infinity()) {
     Simulation sim(ps, shiftingSettings(0.08));
     sim.evaluateRates(0.0);
     Shifted s{sim.particles(), sim.particles()};
     const CubicSplineKernel kernel(shiftingSettings(0.08).h());
-    shiftParticles(s.after, sim.grid(), kernel.radius(), A, kernel.h(), near);
+    shiftParticles(s.after, sim.grid(), kernel.radius(), A, kernel.h(), near, maxPressure);
     return s;
 }
 
@@ -189,4 +191,25 @@ TEST(Shifting, MovesOnlyPositionsAndOnlyWhenOn) {
     int moved = 0;
     for (int k = 0; k < a.size(); ++k) moved += a.r[k] != b.r[k] ? 1 : 0;
     EXPECT_GT(moved, 20);
+}
+
+// With a pressure limit only the particles below it are shifted: on a jittered lattice whose pressure
+// rises with x (P = 2,000 x / dx Pa from its middle), the bulk particles left of the limit's P = 0 move
+// and those right of it stay.
+TEST(Shifting, MovesOnlyTheParticlesBelowThePressureLimit) {
+    ParticleSet ps = lattice(kN, kDx, 1000.0, 0.1, 11);
+    const SolverSettings s = shiftingSettings(0.08);
+    for (int a = 0; a < ps.size(); ++a) ps.rho[a] = s.eos.density(2000.0 * ps.r[a].x() / kDx);
+    const Shifted all = shifted(ps, 0.08);
+    const Shifted limited = shifted(ps, 0.08, ShiftNearSurface::Dropped, 0.0);
+    int movedBelow = 0, movedAbove = 0, movedWithout = 0;
+    for (int a = 0; a < limited.after.size(); ++a) {
+        const bool moved = limited.after.r[a] != limited.before.r[a];
+        (limited.before.p[a] < 0.0 ? movedBelow : movedAbove) += moved ? 1 : 0;
+        movedWithout += all.after.r[a] != all.before.r[a] && limited.before.p[a] >= 0.0 ? 1 : 0;
+        if (moved) EXPECT_EQ(limited.after.r[a], all.after.r[a]) << "the same shift where it applies";
+    }
+    EXPECT_GT(movedBelow, 10);
+    EXPECT_EQ(movedAbove, 0);
+    EXPECT_GT(movedWithout, 10) << "without the limit those particles move";
 }
