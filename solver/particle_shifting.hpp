@@ -47,8 +47,8 @@ struct ShiftingSums {
 // happens: Dropped leaves the particle where it is; Tangential (delta+-SPH's surface treatment, Sun et
 // al. 2017) keeps the part of the shift along the surface, (I - n n) delta r, with n the outward normal
 // of the surface there (the kernel-weighted mean of -grad C over the free-surface particles within
-// `radius`), and leaves splashes (div r < kSplashDivR) alone. A particle whose pressure is maxPressure
-// or more is not shifted. Uses the gradC and divR of the latest rates pass and a grid valid for the
+// `radius`), and leaves splashes (div r < kSplashDivR) alone. A particle whose pressure (ps.p, of the
+// latest equation-of-state update) is maxPressure or more is not shifted. Uses the gradC and divR of the latest rates pass and a grid valid for the
 // current positions; velocities and densities are left as they are.
 void shiftParticles(ParticleSet& ps, const neighbors::CellGrid& grid, Real radius, Real A, Real h,
                     ShiftNearSurface nearSurface, Real maxPressure = std::numeric_limits<Real>::infinity());
