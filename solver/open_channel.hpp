@@ -51,8 +51,8 @@ struct OpenChannel {
 
     // The frame's force per unit mass at time t: d stream / dt [m/s^2].
     Vec frameForce(Real t) const { return stream.acceleration(t); }
-    // Measures the outflow level; inflow buffer particles that crossed inflowX become fluid (and their
-    // copies W upstream, buffer); fluid that crossed outflowX becomes outflow buffer at the outflow's
+    // Measures the outflow and inflow levels; inflow buffer particles that crossed inflowX become fluid (and
+    // their copies W upstream, buffer); fluid that crossed outflowX becomes outflow buffer at the outflow's
     // velocity; buffer particles past outflowX - W are dropped; belt particles past beltStart move forward.
     void exchange(ParticleSet& ps, Real t);
     // Sets the inflow buffer's velocity to inflowVelocity(t), the outflow buffer's to outflowVelocity(t).

@@ -37,6 +37,10 @@ SurfaceNearby surfaceNear(const ParticleSet& ps, const neighbors::CellGrid& grid
 
 } // namespace
 
+bool freeSurfaceWithin(const ParticleSet& ps, const neighbors::CellGrid& grid, Real radius, int a) {
+    return surfaceNear(ps, grid, radius * radius, a, false).found;
+}
+
 void shiftParticles(ParticleSet& ps, const neighbors::CellGrid& grid, Real radius, Real A, Real h,
                     ShiftNearSurface nearSurface, Real maxPressure) {
     const int n = ps.size();

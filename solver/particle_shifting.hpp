@@ -19,6 +19,10 @@ constexpr Real kSplashDivR = 0.8;
 // The largest shift of one step / h: a safeguard where the concentration gradient is large.
 constexpr Real kShiftingMaxStepOverH = 0.05;
 
+// Whether a free-surface fluid particle (div r below kFreeSurfaceDivR, from ps.divR) lies within `radius`
+// of particle a, itself included; the grid must be valid for the current positions.
+bool freeSurfaceWithin(const ParticleSet& ps, const neighbors::CellGrid& grid, Real radius, int a);
+
 // The sums the shift needs, gathered in the rates pass: the concentration gradient
 // grad C_a = sum_b V_b grad_a W_ab and the divergence of position div r_a = -sum_b V_b r_ab . grad_a W_ab,
 // V_b = m_b / rho_b, over fluid, wall and body neighbours (walls fill the space, so the fluid is not
@@ -48,8 +52,9 @@ struct ShiftingSums {
 // al. 2017) keeps the part of the shift along the surface, (I - n n) delta r, with n the outward normal
 // of the surface there (the kernel-weighted mean of -grad C over the free-surface particles within
 // `radius`), and leaves splashes (div r < kSplashDivR) alone. A particle whose pressure (ps.p, of the
-// latest equation-of-state update) is maxPressure or more is not shifted. Uses the gradC and divR of the latest rates pass and a grid valid for the
-// current positions; velocities and densities are left as they are.
+// latest equation-of-state update) is maxPressure or more is not shifted. Uses the gradC and divR of the
+// latest rates pass and a grid valid for the current positions; velocities and densities are left as they
+// are.
 void shiftParticles(ParticleSet& ps, const neighbors::CellGrid& grid, Real radius, Real A, Real h,
                     ShiftNearSurface nearSurface, Real maxPressure = std::numeric_limits<Real>::infinity());
 

@@ -12,7 +12,7 @@ namespace sph {
 // every other particle: Sun et al. 2018's control keeps the sum form of the pressure gradient within the
 // support of the surface, where that form is what holds P = 0 (the difference form would push a surface
 // particle in tension out of the water). div r = -sum_b V_b r_ab . grad_a W_ab over every neighbour, for
-// the current positions; the grid must be valid for them.
+// the current positions, is left in ps.divR; the grid must be valid for them.
 void markBulk(ParticleSet& ps, const neighbors::CellGrid& grid, const CubicSplineKernel& kernel);
 
 } // namespace sph
