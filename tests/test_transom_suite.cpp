@@ -6,7 +6,7 @@
 
 // The bounds of tests/transom_validation.hpp at both Froude numbers, and the transom drier at
 // Fn_T = 2.5 than at 2 (Peltonen et al. 2021). The Froude number the body meets is in the runs' summary
-// (about 1.5 and 1.8 from the frames: the closed tank's surge); the long validation checks it.
+// (1.70 and 2.23 by the probe: the closed tank's surge); the long validation checks it.
 TEST(Validation, TransomAtTwoParticlesPerDraft) {
     const sph::test::TransomRun fn2 = sph::test::runTransom(2.0, 2.0);
     const sph::test::TransomRun fn25 = sph::test::runTransom(2.5, 2.0);

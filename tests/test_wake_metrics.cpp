@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 using namespace sph;
@@ -289,9 +290,9 @@ TEST(Transom, BodySurfaceHasNoHoles) {
 }
 
 // The transom's walls hold suction (extrapolated pressure, no floor) with Monaghan's repulsion of
-// strength g T, free slip (no artificial viscosity against them), with particle shifting (A = 0.08)
-// and alpha 0.01, at every resolution, the paper's (about its 480,000 particles) included; the options
-// override them.
+// strength g T, free slip (no artificial viscosity against them), with particle shifting (A = 0.08) of
+// the fluid below rho0 g T and alpha 0.01, at every resolution, the paper's (about its 480,000
+// particles) included; the options override them.
 TEST(Transom, WallsAndShiftingAtEveryResolution) {
     TransomParams p;
     p.froude = 2.5;
@@ -307,6 +308,7 @@ TEST(Transom, WallsAndShiftingAtEveryResolution) {
         EXPECT_FALSE(s->settings.boundaryDensityFloor);
         EXPECT_DOUBLE_EQ(s->settings.wallRepulsion, 9.81 * 2.0); // g T, T = 2 m
         EXPECT_EQ(s->settings.shifting, 0.08);
+        EXPECT_DOUBLE_EQ(s->settings.shiftingMaxPressure, 1000.0 * 9.81 * 2.0); // rho0 g T
         EXPECT_EQ(s->settings.boundaryViscosity, 0.0);
         EXPECT_EQ(s->settings.alpha, 0.01);
     }
@@ -315,12 +317,14 @@ TEST(Transom, WallsAndShiftingAtEveryResolution) {
     dynamic.boundaryFloor = true;
     dynamic.wallRepulsion = 0.0;
     dynamic.shifting = 0.0;
+    dynamic.shiftingMaxPressure = -1.0;
     dynamic.boundaryViscosity = 1.0;
     const CaseSetup chosen = makeTransomSetup(p, dynamic, "transom_fn2.5");
     EXPECT_EQ(chosen.settings.boundary, BoundaryModel::Dynamic);
     EXPECT_TRUE(chosen.settings.boundaryDensityFloor);
     EXPECT_EQ(chosen.settings.wallRepulsion, 0.0);
     EXPECT_EQ(chosen.settings.shifting, 0.0);
+    EXPECT_EQ(chosen.settings.shiftingMaxPressure, -1.0);
     EXPECT_EQ(chosen.settings.boundaryViscosity, 1.0);
 }
 
@@ -339,6 +343,7 @@ TEST(Transom, PaperSchemeAndItsRefinements) {
     EXPECT_EQ(paper.settings.boundaryViscosity, 1.0);
     EXPECT_EQ(paper.settings.wallRepulsion, 0.0);
     EXPECT_EQ(paper.settings.shifting, 0.0);
+    EXPECT_EQ(paper.settings.shiftingMaxPressure, std::numeric_limits<double>::infinity());
     EXPECT_EQ(paper.settings.alpha, 0.02);
     EXPECT_EQ(makeTransomSetup(p, RunOverrides{}, "transom_fn2.5").scheme, Scheme::Case);
     o.shifting = 0.08;

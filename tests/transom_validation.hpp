@@ -115,7 +115,8 @@ inline void expectWithinPhysicalBounds(const TransomRun& run) {
 //   (station, sample) pairs and a mean gap of at most 0.1 T;
 // - at the suite's T/dx = 2, where T/4 is half a particle spacing and 0.1 T a fifth of one, the mean gap
 //   below the rule's own wetting threshold T/4 (without shifting, the default until 2026-12-17, the water
-//   tore from the bottom: 0.34-0.75 T at T/dx = 3 and 0.40-0.81 T at T/dx = 2).
+//   tore from the bottom: 0.34-0.75 T at T/dx = 3 and 0.40-0.81 T at T/dx = 2; the default's shift,
+//   limited to the water below rho0 g T, wets it 81% of the time there, mean gap 0.13-0.14 T).
 inline void expectWaterOnTheBottom(const TransomRun& run, bool fullCriteria) {
     const cases::TransomResults& r = run.results;
     std::cout << "  flat bottom: wetted " << r.bottomWettedFraction << ", mean gap " << r.bottomMeanGap
@@ -130,7 +131,7 @@ inline void expectWaterOnTheBottom(const TransomRun& run, bool fullCriteria) {
 // upstream_state.hpp) within 5% of the one it is towed at: the literature's regime boundaries lie 0.4-0.5
 // apart in Fn_T (Peltonen et al. 2021: wet at 1.75, critical at 2.66, dry at 3.17; steady dry flow from
 // about 2.2, Vanden-Broeck 1980), so 5% (0.1-0.125) keeps a run on its side of them. The closed tank's
-// surge fails it today (1.59 and 1.92 for 2 and 2.5 at T/dx = 3, cases/transom/README.md): the long
+// surge fails it today (1.73 and 2.12 for 2 and 2.5 at T/dx = 3, cases/transom/README.md): the long
 // validation checks it, the suite prints it.
 inline void expectTheBodyMeetsItsFroudeNumber(const TransomRun& run, double froude) {
     const cases::TransomResults& r = run.results;

@@ -121,9 +121,9 @@ int main(int argc, char** argv) {
     app.add_option(
         "--shifting-max-pressure", o.shiftingMaxPressure,
         "Shift only fluid whose pressure is below this [Pa] (the shift as a cure of the tension "
-        "where the water is near it; for the transom rho0 g T, 9810 at T = 1 m, keeps the water on "
-        "the bottom and carries less of it ahead of the bow: cases/transom/README.md); default: "
-        "no limit");
+        "where the water is near it: it keeps the water on the transom's bottom and carries less of "
+        "it ahead of the bow, cases/transom/README.md); default: the case's (transom rho0 g T, "
+        "9810 at T = 1 m; the others no limit)");
     app.add_option(
         "--density-diffusion", o.densityDiffusion,
         "Density diffusion between fluid particles, 2 delta h c0 times the Laplacian of the density "

@@ -254,12 +254,14 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     s.boundaryDensityFloor = false;
     s.wallRepulsion = p.wallRepulsion * L.g * L.T;
     // Particle shifting keeps the water under the flat bottom from tearing where it is in tension (the
-    // tensile instability); free-slip walls keep the bottom's artificial boundary layer (as thick as the
-    // draft at Re_eff of about 100) from slowing the water that leaves the transom; alpha 0.01 makes
-    // the transom drier at Fn_T = 2.5 than at 2 and keeps the wave inside its bounds (README.md here,
-    // "The water under the body").
+    // tensile instability), and only there: below rho0 g T, so that it carries no water ahead of the
+    // bow's stagnation zone (README.md here, "Shifting only where the water is near tension"); free-slip
+    // walls keep the bottom's artificial boundary layer (as thick as the draft at Re_eff of about 100)
+    // from slowing the water that leaves the transom; alpha 0.01 makes the transom drier at Fn_T = 2.5
+    // than at 2 and keeps the wave inside its bounds (README.md here, "The water under the body").
     // --scheme paper restores the paper's model.
     s.shifting = p.shifting;
+    s.shiftingMaxPressure = p.shiftingMaxPressure * s.eos.rho0 * L.g * L.T;
     s.boundaryViscosity = p.boundaryViscosity;
     s.measureForceOn = L.hullType(); // the drag
     applyCommonOverrides(o, setup);

@@ -30,9 +30,10 @@ struct TransomParams {
     double c0Factor = 10.0;              // c0 / U [-]
     double alpha = 0.01;                 // artificial viscosity [-] (Re_eff 185 at T/dx = 3; README.md here)
     double wallRepulsion = 1.0;          // Monaghan's wall repulsion strength D / (g T) [-]
-    double shifting = 0.08;         // particle shifting coefficient A [-], 0 = off (cases/transom/README.md)
-    double boundaryViscosity = 0.0; // factor on alpha against walls and body [-]: 0 = free-slip walls
-    Tank tank = Tank::Towed;        // towed through a closed tank, or at rest in an open channel
+    double shifting = 0.08; // particle shifting coefficient A [-], 0 = off (cases/transom/README.md)
+    double shiftingMaxPressure = 1.0; // only fluid below this pressure is shifted / (rho0 g T) [-]
+    double boundaryViscosity = 0.0;   // factor on alpha against walls and body [-]: 0 = free-slip walls
+    Tank tank = Tank::Towed;          // towed through a closed tank, or at rest in an open channel
     // The open channel (downstream to upstream): outflow buffer, damping zone, the wake's stations and a
     // quarter lambda0, the body, the water ahead of the bow, inflow buffer.
     double dampingLengths = 1.0; // channel: the damping zone / lambda0
