@@ -1,6 +1,6 @@
 // Long validation of the transom stern against physical bounds (VALIDATION.md section 3), at the
 // default T/dx = 3 (label validation_long, not in the suite): Fn_T = 2 and 2.5 run side by side, one
-// thread each, about 20 minutes on 2 cores; and Fn_T = 3.
+// thread each, about 26 minutes on 2 cores; Fn_T = 3; and the regime's order (Fn_T = 1.75 and 3).
 #include "transom_validation.hpp"
 
 #include <thread>
@@ -52,4 +52,16 @@ TEST(TransomValidation, HighFroude3) {
     EXPECT_EQ(run.results.maxFluidInBody, 0);
     EXPECT_GE(run.results.lambdaOverLambda0, 0.75);
     EXPECT_LE(run.results.lambdaOverLambda0, 1.05);
+}
+
+// The ventilation regime's order at the default T/dx = 3 (issue 19; tests/transom_validation.hpp):
+// the regime map's runs at Fn_T = 1.75 (wet in the literature) and 3 (dry there), side by side, one
+// thread each; each half of Fn_T = 3's window drier than either half of 1.75's.
+TEST(TransomValidation, RegimeOrderFroude175And3) {
+    TransomRun wet, dry;
+    std::thread a([&] { wet = sph::test::runRegimePoint(1.75, kResolution); });
+    std::thread b([&] { dry = sph::test::runRegimePoint(3.0, kResolution); });
+    a.join();
+    b.join();
+    sph::test::expectDrierBeyondTheWindowsError(wet, dry);
 }

@@ -5,6 +5,7 @@
 
 #include "cases/case.hpp"
 #include "cases/run/run_case.hpp"
+#include "cases/transom/rewindow.hpp"
 #include "cases/transom/transom.hpp"
 #include "cases/transom/transom_probe.hpp"
 #include "read_csv.hpp"
@@ -18,6 +19,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sph::test {
@@ -28,7 +30,8 @@ struct TransomRun {
     double medianDensityDeviation = 0.0; // the median over the frames of their largest |rho/rho0 - 1|
     double maxSpeedOverC0 = 0.0;         // the largest fluid speed of any frame / c0
     std::string log;
-    std::string stopped; // the health monitor's message if it stopped the run, else empty
+    std::string stopped;        // the health monitor's message if it stopped the run, else empty
+    std::filesystem::path dir; // the run's output folder
 };
 
 // Runs the transom case for p on `threads` threads into a temporary folder named `name`.
@@ -39,6 +42,7 @@ inline TransomRun runTransom(const cases::TransomParams& p, const std::string& n
     TransomRun run;
     const fs::path dir = fs::temp_directory_path() / name;
     fs::remove_all(dir);
+    run.dir = dir;
     std::ostringstream log;
     try {
         cases::runCase(setup, dir, log);
@@ -138,6 +142,43 @@ inline void expectTheBodyMeetsItsFroudeNumber(const TransomRun& run, double frou
     std::cout << "  Froude number met " << r.effectiveFroude << " (towed at " << froude << "), level ahead "
               << r.upstream.level << " T\n";
     EXPECT_NEAR(r.effectiveFroude, froude, 0.05 * froude);
+}
+
+// The regime map's run (scripts/regime_map.sh): Fn_T = froude at T/dx = resolution, 2 lambda0 of travel
+// before a window of 1 lambda0 (about 1 lambda0 of developed wake: the dry fraction is the transom's
+// near field), one thread.
+inline TransomRun runRegimePoint(double froude, double resolution) {
+    cases::TransomParams p;
+    p.froude = froude;
+    p.resolution = resolution;
+    p.developLengths = 2.0;
+    p.windowLengths = 1.0;
+    std::ostringstream name;
+    name << "transom_regime_fn" << froude << "_res" << resolution;
+    return runTransom(p, name.str(), 1);
+}
+
+// The transom's dry fraction over each half of a finished run's window (its eta.csv read back by the
+// probe's own rules, cases/transom/rewindow.hpp): their spread is the window's statistical error.
+inline std::pair<double, double> dryFractionHalves(const TransomRun& run) {
+    const cases::RecordedTransomRun recorded = cases::readTransomRun(run.dir);
+    const double middle = 0.5 * (recorded.windowStart + recorded.windowEnd);
+    return {cases::statisticsOver(recorded, recorded.windowStart, middle).dryFraction,
+            cases::statisticsOver(recorded, middle, recorded.windowEnd).dryFraction};
+}
+
+// The ventilation regime's order (issue 19): the transom drier at the higher Froude number beyond the
+// window's statistical error, i.e. each half of the higher one's window drier than either half of the
+// lower one's. Source: Peltonen et al. 2021 (wet at Fn_T = 1.75, critical at 2.66, dry at 3.17);
+// steady dry-transom flow exists only above about 2.2 (Vanden-Broeck 1980).
+inline void expectDrierBeyondTheWindowsError(const TransomRun& lower, const TransomRun& higher) {
+    ASSERT_TRUE(lower.stopped.empty()) << lower.stopped;
+    ASSERT_TRUE(higher.stopped.empty()) << higher.stopped;
+    const auto [l1, l2] = dryFractionHalves(lower);
+    const auto [h1, h2] = dryFractionHalves(higher);
+    std::cout << "  transom dry: " << lower.results.dryFraction << " (halves " << l1 << ", " << l2 << ") and "
+              << higher.results.dryFraction << " (halves " << h1 << ", " << h2 << ")\n";
+    EXPECT_GT(std::min(h1, h2), std::max(l1, l2));
 }
 
 } // namespace sph::test
