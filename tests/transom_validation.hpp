@@ -30,7 +30,7 @@ struct TransomRun {
     double medianDensityDeviation = 0.0; // the median over the frames of their largest |rho/rho0 - 1|
     double maxSpeedOverC0 = 0.0;         // the largest fluid speed of any frame / c0
     std::string log;
-    std::string stopped;        // the health monitor's message if it stopped the run, else empty
+    std::string stopped;       // the health monitor's message if it stopped the run, else empty
     std::filesystem::path dir; // the run's output folder
 };
 
