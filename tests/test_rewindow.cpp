@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -108,6 +109,28 @@ TEST(Rewindow, ShorterWindowTakesItsOwnSamples) {
     const cases::WindowStatistics early =
         cases::statisticsOver(run, run.startAfter(0.0), run.startAfter(0.02));
     EXPECT_GT(early.windowSamples, 0); // before the run's window: samples the probe did not average
+}
+
+// The face's dry threshold: the probe's by default; none of the samples is dry below the lowest wetted
+// height of the window, all of them above the highest.
+TEST(Rewindow, DryHeightSetsTheDryFraction) {
+    const cases::RecordedTransomRun run = cases::readTransomRun(shortRun().dir);
+    const cases::WindowStatistics probe = cases::statisticsOver(run, run.windowStart, run.windowEnd);
+    EXPECT_EQ(cases::statisticsOver(run, run.windowStart, run.windowEnd, cases::TransomProbe::kDryHeight)
+                  .dryFraction,
+              probe.dryFraction);
+    double lowest = 1e30, highest = -1e30;
+    for (size_t k = 0; k < run.time.size(); ++k)
+        if (run.time[k] >= run.windowStart) {
+            lowest = std::min(lowest, run.samples.wettedHeight[k]);
+            highest = std::max(highest, run.samples.wettedHeight[k]);
+        }
+    ASSERT_LT(lowest, 1e30);
+    EXPECT_EQ(cases::statisticsOver(run, run.windowStart, run.windowEnd, 0.999 * lowest / run.T).dryFraction,
+              0.0);
+    EXPECT_EQ(cases::statisticsOver(run, run.windowStart, run.windowEnd, 1.001 * highest / run.T + 1e-9)
+                  .dryFraction,
+              1.0);
 }
 
 TEST(Rewindow, WindowPastTheEndOrNoRunIsRefused) {

@@ -73,6 +73,11 @@ RecordedTransomRun readTransomRun(const std::filesystem::path& dir) {
 }
 
 WindowStatistics statisticsOver(const RecordedTransomRun& run, double start, double end) {
+    return statisticsOver(run, start, end, TransomProbe::kDryHeight);
+}
+
+WindowStatistics statisticsOver(const RecordedTransomRun& run, double start, double end,
+                                double dryHeightOverT) {
     const bool toTheEnd = std::abs(end - run.windowEnd) <= 1e-9 * run.windowEnd;
     if (end > run.windowEnd && !toTheEnd) {
         std::ostringstream msg;
@@ -91,7 +96,7 @@ WindowStatistics statisticsOver(const RecordedTransomRun& run, double start, dou
         msg << "no sample between " << start << " s and " << end << " s";
         throw std::invalid_argument(msg.str());
     }
-    return windowStatistics(run.xi, in, run.lambda0, TransomProbe::kDryHeight * run.T);
+    return windowStatistics(run.xi, in, run.lambda0, dryHeightOverT * run.T);
 }
 
 } // namespace sph::cases

@@ -30,8 +30,11 @@ struct RecordedTransomRun {
 RecordedTransomRun readTransomRun(const std::filesystem::path& dir);
 
 // The statistics over the samples at start <= t <= end [s], the probe's own rules; a window that ends
-// with the run takes every sample to its end, as the probe does. Throws std::invalid_argument when the
-// window reaches past the run's end or holds no sample.
+// with the run takes every sample to its end, as the probe does. The transom face counts as dry when its
+// wetted height is below dryHeightOverT T (the probe's TransomProbe::kDryHeight unless given). Throws
+// std::invalid_argument when the window reaches past the run's end or holds no sample.
 WindowStatistics statisticsOver(const RecordedTransomRun& run, double start, double end);
+WindowStatistics statisticsOver(const RecordedTransomRun& run, double start, double end,
+                                double dryHeightOverT);
 
 } // namespace sph::cases

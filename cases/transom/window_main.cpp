@@ -1,5 +1,6 @@
 // sph_transom_window: a finished transom run's wake statistics over other windows, from its eta.csv.
 #include "cases/transom/rewindow.hpp"
+#include "cases/transom/transom_probe.hpp"
 #include "io/csv_writer.hpp"
 
 #include <CLI/CLI.hpp>
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
     std::vector<double> develops;
     double window = 0.0;
     std::string profiles;
+    double dryHeight = sph::cases::TransomProbe::kDryHeight;
     app.add_option("RUN_DIR", dir, "The run's output folder (metrics.csv and eta.csv)")->required();
     app.add_option("--develop", develops,
                    "The body's travel after the ramp before the window opens [lambda0], one row per value; "
@@ -50,6 +52,12 @@ int main(int argc, char** argv) {
         "--profiles", profiles,
         "Also write each window's mean and RMS profile to PREFIX<develop>.csv (xi/lambda0, mean/T, "
         "RMS/T)");
+    app.add_option("--dry-height", dryHeight,
+                   "The transom face counts as dry when the water stands on it less than this high [T]; "
+                   "default: the probe's 0.25 (less than one particle spacing below T/dx = 4, where a "
+                   "one-particle film counts as wet: cases/transom/README.md, \"What the dry fraction "
+                   "measures\")")
+        ->check(CLI::NonNegativeNumber);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -71,7 +79,7 @@ int main(int argc, char** argv) {
         for (double develop : develops) {
             const double start = run.startAfter(develop);
             const double end = start + window * run.lambda0 / run.U;
-            const WindowStatistics w = sph::cases::statisticsOver(run, start, end);
+            const WindowStatistics w = sph::cases::statisticsOver(run, start, end, dryHeight);
             printRow(table, develop, window, start, end, w, run);
             if (!profiles.empty()) {
                 std::ostringstream name;
