@@ -1,6 +1,7 @@
 // A finished transom run read back from its folder (sph_transom_window): over the run's own window the
-// statistics recomputed from eta.csv are the probe's; other windows take their own samples; a window
-// past the run's end, or a folder that is not a run, is refused with the reason.
+// statistics recomputed from eta.csv are the probe's; other windows take their own samples; another dry
+// threshold for the face gives its own dry fraction; a window past the run's end, or a folder that is
+// not a run, is refused with the reason.
 #include "cases/run/run_case.hpp"
 #include "cases/transom/rewindow.hpp"
 #include "cases/transom/transom.hpp"
