@@ -4,6 +4,7 @@
 #include "transom_validation.hpp"
 
 #include <thread>
+#include <utility>
 
 using namespace sph;
 using namespace sph::cases;
@@ -14,16 +15,24 @@ namespace {
 // Particles per draft of the validation runs (the case's default).
 constexpr double kResolution = 3.0;
 
+// The two runs side by side, one thread each.
+template <class First, class Second>
+std::pair<TransomRun, TransomRun> sideBySide(First first, Second second) {
+    TransomRun a, b;
+    std::thread ta([&] { a = first(); });
+    std::thread tb([&] { b = second(); });
+    ta.join();
+    tb.join();
+    return {a, b};
+}
+
 } // namespace
 
 // The bounds of tests/transom_validation.hpp at both Froude numbers, the transom drier at Fn_T = 2.5
 // than at 2, and the Froude number the body meets (fails today: the closed tank's surge).
 TEST(TransomValidation, Froude2And25AgainstPhysicalBounds) {
-    TransomRun fn2, fn25;
-    std::thread a([&] { fn2 = sph::test::runTransom(2.0, kResolution); });
-    std::thread b([&] { fn25 = sph::test::runTransom(2.5, kResolution); });
-    a.join();
-    b.join();
+    const auto [fn2, fn25] = sideBySide([] { return sph::test::runTransom(2.0, kResolution); },
+                                        [] { return sph::test::runTransom(2.5, kResolution); });
     sph::test::expectWithinPhysicalBounds(fn2);
     sph::test::expectWithinPhysicalBounds(fn25);
     sph::test::expectWaterOnTheBottom(fn2, true);
@@ -58,10 +67,7 @@ TEST(TransomValidation, HighFroude3) {
 // the regime map's runs at Fn_T = 1.75 (wet in the literature) and 3 (dry there), side by side, one
 // thread each; each half of Fn_T = 3's window drier than either half of 1.75's.
 TEST(TransomValidation, RegimeOrderFroude175And3) {
-    TransomRun wet, dry;
-    std::thread a([&] { wet = sph::test::runRegimePoint(1.75, kResolution); });
-    std::thread b([&] { dry = sph::test::runRegimePoint(3.0, kResolution); });
-    a.join();
-    b.join();
+    const auto [wet, dry] = sideBySide([] { return sph::test::runRegimePoint(1.75, kResolution); },
+                                       [] { return sph::test::runRegimePoint(3.0, kResolution); });
     sph::test::expectDrierBeyondTheWindowsError(wet, dry);
 }
