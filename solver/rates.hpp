@@ -101,9 +101,11 @@ struct PairSources {
 // The pair quantities of d.a and b, `pad` added to r^2 (0, or enough to push a padding lane outside the
 // support). A pair at or beyond the support gets W = grad W = 0 and v_ab = mu_ab = 0, so every term adds
 // exactly zero for it. One division per pair: X = r (r^2 + eta^2)(rho_a + rho_b) gives 1 / r for the
-// kernel gradient, mu_ab and 1 / rhobar_ab. Inline and branch-free, for the vectorised loops.
+// kernel gradient, mu_ab and 1 / rhobar_ab. Branch-free, and always inlined: the vectorised loops call
+// it, and GCC's inlining budget would otherwise leave it a call that stops their vectorisation.
 template <class Kernel>
-inline PairContext pairOf(const PairSources& s, const Kernel& kernel, const Destination& d, int b, Real pad) {
+[[gnu::always_inline]] inline PairContext pairOf(const PairSources& s, const Kernel& kernel,
+                                                 const Destination& d, int b, Real pad) {
     const Real rx = d.rx - s.r[2 * b];
     const Real ry = d.ry - s.r[2 * b + 1];
     const Real r2 = rx * rx + ry * ry + pad;

@@ -11,7 +11,7 @@ template <bool withShifting> struct SourceSums {
     Real drho[kLanes], dvx[kLanes], dvy[kLanes], xsphX[kLanes], xsphY[kLanes], muMax[kLanes];
     Real gradCx[kLanes], gradCy[kLanes], divR[kLanes];
 
-    // Lane j's contribution (inside the vectorised loop), and read back (after it).
+    // Lane j's contribution (inside the vectorised loop).
     void set(int j, const RateAccumulator& c) {
         drho[j] = c.drho;
         dvx[j] = c.dvx;
@@ -25,40 +25,60 @@ template <bool withShifting> struct SourceSums {
             divR[j] = c.divR;
         }
     }
-    RateAccumulator at(int j) const {
-        RateAccumulator c;
-        c.drho = drho[j];
-        c.dvx = dvx[j];
-        c.dvy = dvy[j];
-        c.xsphX = xsphX[j];
-        c.xsphY = xsphY[j];
-        c.muMax = muMax[j];
-        if constexpr (withShifting) {
-            c.gradCx = gradCx[j];
-            c.gradCy = gradCy[j];
-            c.divR = divR[j];
-        }
-        return c;
-    }
 };
 
-// Adds c to particle a's rates (the XSPH sum into drdt until the pass's end; muMax the larger).
-template <bool withShifting> void addToRates(ParticleSet& ps, int a, const RateAccumulator& c) {
-    ps.drhodt[a] += c.drho;
-    ps.dvdt[a] += Vec(c.dvx, c.dvy);
-    ps.drdt[a] += Vec(c.xsphX, c.xsphY);
-    ps.muMax[a] = c.muMax > ps.muMax[a] ? c.muMax : ps.muMax[a];
-    if constexpr (withShifting) {
-        ps.gradC[a] += Vec(c.gradCx, c.gradCy);
-        ps.divR[a] += c.divR;
+// The rates the pass sums into, as plain arrays (a Vec field as x0 y0 x1 y1 ...).
+struct RateTargets {
+    Real* drho;
+    Real* dv;
+    Real* xsph; // drdt holds the XSPH sum until the pass's end
+    Real* muMax;
+    Real* gradC;
+    Real* divR;
+
+    static RateTargets of(ParticleSet& ps) {
+        return {ps.drhodt.data(), ps.dvdt.data()->data(),  ps.drdt.data()->data(),
+                ps.muMax.data(),  ps.gradC.data()->data(), ps.divR.data()};
     }
-}
+
+    // Adds lane j of a block's contributions to particle b's rates (muMax the larger). Each component is
+    // added on its own, straight from the block's arrays: no temporary record, whose narrow stores a wide
+    // load would wait on.
+    template <bool withShifting> void add(int b, const SourceSums<withShifting>& s, int j) const {
+        drho[b] += s.drho[j];
+        dv[2 * b] += s.dvx[j];
+        dv[2 * b + 1] += s.dvy[j];
+        xsph[2 * b] += s.xsphX[j];
+        xsph[2 * b + 1] += s.xsphY[j];
+        muMax[b] = s.muMax[j] > muMax[b] ? s.muMax[j] : muMax[b];
+        if constexpr (withShifting) {
+            gradC[2 * b] += s.gradCx[j];
+            gradC[2 * b + 1] += s.gradCy[j];
+            divR[b] += s.divR[j];
+        }
+    }
+
+    // Adds c to particle a's rates.
+    template <bool withShifting> void add(int a, const RateAccumulator& c) const {
+        drho[a] += c.drho;
+        dv[2 * a] += c.dvx;
+        dv[2 * a + 1] += c.dvy;
+        xsph[2 * a] += c.xsphX;
+        xsph[2 * a + 1] += c.xsphY;
+        muMax[a] = c.muMax > muMax[a] ? c.muMax : muMax[a];
+        if constexpr (withShifting) {
+            gradC[2 * a] += c.gradCx;
+            gradC[2 * a + 1] += c.gradCy;
+            divR[a] += c.divR;
+        }
+    }
+};
 
 // Particle a's pairs with its neighbours b > a of the half list, kLanes at a time: the terms give both
 // sides of each pair in one evaluation; a's side goes to its lane sums, b's is added to b's rates right
 // after the block (the lanes of one block hold distinct b, so the additions are independent).
 template <class Kernel, class Terms>
-void visitPairsOf(const RateInputs& in, ParticleSet& ps, const PairSources& src, const Kernel& kernel,
+void visitPairsOf(const RateInputs& in, const RateTargets& out, const PairSources& src, const Kernel& kernel,
                   const neighbors::HalfNeighborList& list, int a) {
     constexpr bool withShifting = Terms::template contains<ShiftingSums>;
     const int count = list.count(a);
@@ -67,7 +87,7 @@ void visitPairsOf(const RateInputs& in, ParticleSet& ps, const PairSources& src,
     const Destination d{a, src.r[2 * a], src.r[2 * a + 1], src.v[2 * a], src.v[2 * a + 1], src.rho[a]};
     const Real outside2 = 16.0 * src.support2;
     LaneSums<withShifting> sums;
-    SourceSums<withShifting> out;
+    SourceSums<withShifting> block;
     int idx[kLanes];
     Real pad[kLanes];
     for (int first = 0; first < count; first += kLanes) {
@@ -82,11 +102,11 @@ void visitPairsOf(const RateInputs& in, ParticleSet& ps, const PairSources& src,
             RateAccumulator ca, cb;
             Terms::accumulate(in, q, ca, cb);
             sums.add(j, ca);
-            out.set(j, cb);
+            block.set(j, cb);
         }
-        for (int j = 0; j < n; ++j) addToRates<withShifting>(ps, idx[j], out.at(j));
+        for (int j = 0; j < n; ++j) out.add<withShifting>(idx[j], block, j);
     }
-    addToRates<withShifting>(ps, a, sums.total());
+    out.add<withShifting>(a, sums.total());
 }
 
 // The rates of computeRates (rates.hpp), each pair evaluated once. The list's pairs reach up to its build
@@ -119,12 +139,13 @@ void computeRatesSymmetric(ParticleSet& ps, const neighbors::HalfNeighborList& l
     }
     const RateInputs in{ps, prm};
     const PairSources src = PairSources::of(ps, prm, kernel);
+    const RateTargets out = RateTargets::of(ps);
     const int bands = list.numBands();
     for (int colour = 0; colour < 2; ++colour) {
 #pragma omp parallel for schedule(dynamic, 1)
         for (int k = colour; k < bands; k += 2)
             for (int a = list.bandBegin(k); a < list.bandEnd(k); ++a)
-                visitPairsOf<Kernel, FluidTerms>(in, ps, src, kernel, list, a);
+                visitPairsOf<Kernel, FluidTerms>(in, out, src, kernel, list, a);
     }
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a) {
