@@ -76,6 +76,33 @@ TEST(FaceWetting, CountsOnlyTheWaterStandingOnTheFace) {
     EXPECT_EQ(wettedFaceHeight(outside, rule), 0.0);
 }
 
+// The transom's face rule reads the same water at every resolution: the water rising 0.6-1.4 T behind a
+// dry face is not the face's (the rule's strip of 3 dx before 2026-12-18 was 1.5 T and 1 T wide at T/dx
+// 2 and 3 and counted it: wetted 0.6 T), while water touching the face to 0.45 T above its edge wets it
+// at T/dx 2, 3 and 4.5 (to the spacing, the height's resolution).
+TEST(FaceWetting, TheTransomsStripIsTheSameShareOfTheDraftAtEveryResolution) {
+    const double T = 1.0, xt = 0.0;
+    for (const double resolution : {2.0, 3.0, 4.5}) {
+        const double dx = T / resolution;
+        SurfaceRule water;
+        water.radius = 2.0 * 1.3 * dx;
+        water.dx = dx;
+        const FaceRule rule = transomFaceRule(xt, T, water);
+        // Water at x in [xt - to, xt - from] behind the face up to `top`, and the water below the edge.
+        auto lattice = [&](double from, double to, double top) {
+            std::vector<Vec> fluid;
+            for (double x = xt - 0.5 * dx; x > xt - 4.0 * T; x -= dx)
+                for (double y = -2.0 * T + 0.5 * dx; y < (xt - x > from && xt - x < to ? top : -T); y += dx)
+                    fluid.emplace_back(x, y);
+            return fluid;
+        };
+        EXPECT_EQ(wettedFaceHeight(lattice(0.6 * T, 1.4 * T, -0.4 * T), rule), 0.0) << "T/dx " << resolution;
+        const double wetted = wettedFaceHeight(lattice(0.0, 1.0 * T, -0.55 * T), rule);
+        EXPECT_GE(wetted, TransomProbe::kDryHeight * T) << "T/dx " << resolution;
+        EXPECT_NEAR(wetted, 0.45 * T, dx) << "T/dx " << resolution;
+    }
+}
+
 TEST(BottomContact, GapsUnderAFlatBottom) {
     const double dx = 0.1, bottom = 0.0;
     std::vector<Vec> fluid;

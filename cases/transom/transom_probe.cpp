@@ -92,12 +92,14 @@ void TransomProbe::resume(const std::filesystem::path& dir, io::CheckpointReader
     if (!matrix_) throw std::runtime_error("cannot append to " + (dir / "eta_xt.dat").string());
 }
 
-// The strip 3 dx wide behind the face; a gap of more than 1.5 dx between the water's particles is air;
-// water has 4 fluid neighbours below it within 2h, as for the free surface.
+// A gap of more than 1.5 dx between the water's particles is air; water has 4 fluid neighbours below it
+// within 2h, as for the free surface.
+FaceRule transomFaceRule(double xt, double T, const SurfaceRule& water) {
+    return FaceRule{xt - TransomProbe::kFaceStrip * T, xt, -T, 1.5 * water.dx, water};
+}
+
 double TransomProbe::wettedHeight(const std::vector<Vec>& fluid, double xt) const {
-    const double dx = layout_.dx;
-    const FaceRule rule{xt - 3.0 * dx, xt, -layout_.T, 1.5 * dx, stationRule_};
-    return wettedFaceHeight(fluid, rule);
+    return wettedFaceHeight(fluid, transomFaceRule(xt, layout_.T, stationRule_));
 }
 
 void TransomProbe::sample(const Simulation& sim) {
@@ -237,7 +239,8 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
             << r.halves.first.lambda / layout_.lambda0 << ", " << r.halves.second.lambda / layout_.lambda0
             << "; linear finite-depth " << layout_.lambdaDepth / layout_.lambda0 << "), steepness "
             << c.steepness << ", max RMS(eta)/T = " << c.maxRms / T << " at xi = " << c.xiMaxRms / T << " T\n"
-            << "  transom dry " << 100.0 * r.dryFraction << "% of the window, mean wetted height "
+            << "  transom dry " << 100.0 * r.dryFraction << "% of the window (the water standing on the face "
+            << "within " << kFaceStrip << " T of it below " << kDryHeight << " T), mean wetted height "
             << r.meanWettedHeight / T << " T; flat bottom wetted " << 100.0 * r.bottomWettedFraction
             << "% (water within " << kDryHeight << " T of it), mean gap under it " << r.bottomMeanGap / T
             << " T\n"

@@ -20,24 +20,32 @@ struct TransomResults : WindowStatistics {
     double effectiveFroude = 0.0; // the draft Froude number of the water the body meets (upstream_state.hpp)
 };
 
+// The face rule of the transom at xt (face_wetting.hpp): the strip kFaceStrip T behind the face, the
+// edge at -T, water's gaps up to 1.5 dx, and water told from spray by `water`.
+FaceRule transomFaceRule(double xt, double T, const SurfaceRule& water);
+
 // Every sampleInterval: eta at stations xi = 0, spacing, ... behind the transom (free-surface rule of
 // free_surface.hpp, bins one station wide, at least 4 fluid neighbours below within 2h), and the wetted
 // height of the transom face: the water (the same neighbour test) standing on it from its bottom edge
-// (-T) up, in a strip 3 dx wide behind the face, without a gap of more than 1.5 dx (face_wetting.hpp:
-// neither a droplet nor a breaker's roof over the cavity wets a dry face); the face counts as dry when it is
-// below kDryHeight T. Under the flat bottom, at stations one station spacing apart from the transom to the
-// bow's knuckle, the gap between the bottom and the top of the water below it by the same rule
-// (bottom_contact.hpp); a station is wetted when the gap is below kDryHeight T. Ahead of the bow, the
-// water's level and speed (upstream_state.hpp), from which the draft Froude number the body meets. The
-// body's drag: the x-force of the fluid on its particles (the symmetric pass's reactions), every step,
-// its mean since the previous sample in each row. Writes
-// eta.csv (every
-// sample: what the window's statistics read, so that sph_transom_window can recompute them for another
-// window), eta_xt.dat (gnuplot nonuniform matrix), and at the end profile.csv and metrics.csv (with the
-// layout's speed, lambda0 and times that place a window).
+// (-T) up, in a strip kFaceStrip T wide behind the face, without a gap of more than 1.5 dx
+// (face_wetting.hpp: neither a droplet nor a breaker's roof over the cavity wets a dry face); the face
+// counts as dry when it is below kDryHeight T. Under the flat bottom, at stations one station spacing
+// apart from the transom to the bow's knuckle, the gap between the bottom and the top of the water below
+// it by the same rule (bottom_contact.hpp); a station is wetted when the gap is below kDryHeight T. Ahead
+// of the bow, the water's level and speed (upstream_state.hpp), from which the draft Froude number the
+// body meets. The body's drag: the x-force of the fluid on its particles (the symmetric pass's
+// reactions), every step, its mean since the previous sample in each row. Writes eta.csv (every sample:
+// what the window's statistics read, so that sph_transom_window can recompute them for another window),
+// eta_xt.dat (gnuplot nonuniform matrix), and at the end profile.csv and metrics.csv (with the layout's
+// speed, lambda0 and times that place a window).
 class TransomProbe : public Probe {
   public:
     static constexpr double kDryHeight = 0.25; // dry transom: wetted height below this / T
+    // The strip behind the face whose water wets it, / T: a fixed share of the draft, so that the rule
+    // reads the same water at every resolution (it holds the first column of fluid beside the face from
+    // T/dx = 2, at dx/2 behind it). Until 2026-12-18 it was 3 dx wide: 1.5 T at T/dx = 2, 1 T at 3, so
+    // that the water rising behind a dry face 0.5-1.5 T downstream counted as the face's own.
+    static constexpr double kFaceStrip = 0.5;
     // The water ahead of the bow (upstream_state.hpp): from kUpstreamFrom to kUpstreamTo T ahead of the
     // bow (beyond the bow wave's near field, about its length, and within the surge), and at least
     // kUpstreamWallGap T from the far wall.
