@@ -19,6 +19,10 @@ Real snapToLattice(Real length, Real dx);
 // with gravity g: rho = EOS^-1(rho0 g (ySurface - y)), and rho0 above the surface.
 Real hydrostaticDensity(const TaitEos& eos, Real g, Real ySurface, Real y);
 
+// Calls f(x) for every point x = lo + ((i + 1/2) dx, (j + 1/2) dx) of the dx lattice in [lo, hi], row by
+// row from lo: for a case that keeps only some of them, without a particle set of all of them first.
+void forEachLatticePoint(const Vec& lo, const Vec& hi, Real dx, const std::function<void(const Vec&)>& f);
+
 // Fills [lo, hi] with fluid particles at (lo + (i + 1/2) dx, lo + (j + 1/2) dx), density rhoAt(y),
 // mass rho dx^2.
 void addFluidBlock(ParticleSet& ps, const Vec& lo, const Vec& hi, Real dx,

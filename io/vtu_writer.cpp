@@ -10,6 +10,7 @@
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
@@ -20,6 +21,16 @@
 
 namespace sph::io {
 namespace {
+
+// VTK's unstructured-grid writer, writing to a stream of ours (VTK 9.1 keeps its stream protected).
+class StreamWriter : public vtkXMLUnstructuredGridWriter {
+  public:
+    static StreamWriter* New();
+    vtkTypeMacro(StreamWriter, vtkXMLUnstructuredGridWriter) void writeTo(std::ostream* out) {
+        this->Stream = out;
+    }
+};
+vtkStandardNewMacro(StreamWriter);
 
 // The k-th frame's file, relative to the output folder.
 std::string frameFile(int k) {
@@ -124,19 +135,27 @@ void writeVtu(const std::filesystem::path& path, const ParticleSet& ps,
         grid->GetPointData()->AddArray(array);
     }
 
-    // VTK writes into memory, then the bytes go to disk through writeFileAtomically, which checks every
-    // write (VTK's file stream missed a full disk and left a truncated frame) and leaves no partial file.
-    vtkNew<vtkXMLUnstructuredGridWriter> writer;
-    writer->WriteToOutputStringOn();
+    // VTK writes through writeFileAtomically's stream, which checks every write (VTK's own file stream
+    // missed a full disk and left a truncated frame) and leaves no partial file; the frame is never
+    // held in memory whole (a string of it, and VTK's copy, cost 1.7 times the particles' own fields).
+    vtkNew<StreamWriter> writer;
     writer->SetInputData(grid);
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
     writer->SetCompressorTypeToNone();
     writer->SetHeaderTypeToUInt64();
-    if (writer->Write() != 1)
+    writeFileAtomically(path, [&](std::ostream& out) {
+        writer->writeTo(&out);
+        // A failure is reported once, by the exception below, not also by VTK's own multi-line log.
+        const int warnings = vtkObject::GetGlobalWarningDisplay();
+        vtkObject::GlobalWarningDisplayOff();
+        const int written = writer->Write();
+        vtkObject::SetGlobalWarningDisplay(warnings);
+        if (written == 1) return true;
+        if (!out.good()) return false; // the file's write failed: writeFileAtomically names the cause
         throw std::runtime_error("cannot write " + path.string() + ": VTK error " +
                                  vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode()));
-    writeFileAtomically(path, writer->GetOutputString());
+    });
 }
 
 FrameSeries::FrameSeries(const std::filesystem::path& outputDir, const std::string& name,

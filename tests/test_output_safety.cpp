@@ -108,6 +108,41 @@ TEST(OutputSafety, FailedAtomicWriteNamesTheCauseAndLeavesTheOldFile) {
     EXPECT_FALSE(fs::exists(dir / "series.pvd.tmp"));
 }
 
+// The streamed form (what the VTU frames use): what it writes may seek back over itself, a failed write
+// is named by its cause and leaves the old file whole and no temporary.
+TEST(OutputSafety, StreamedAtomicWriteSeeksBackAndFailsWhole) {
+    const fs::path dir = freshDir("sph_omp_test_stream_write");
+    const fs::path file = dir / "frame.vtu";
+    io::writeFileAtomically(file, [](std::ostream& out) {
+        out << "hello world";
+        const auto end = out.tellp();
+        out.seekp(0);
+        out << "J";
+        out.seekp(end);
+        out << "!";
+        return true;
+    });
+    EXPECT_EQ(readFile(file), "Jello world!");
+    {
+        const FileSizeLimit limit(64);
+        try {
+            io::writeFileAtomically(file, [](std::ostream& out) {
+                out << std::string(200000, 'x'); // more than the stream's buffer, so it reaches the file
+                return out.good();
+            });
+            FAIL() << "a streamed write past the file size limit succeeded";
+        } catch (const std::runtime_error& e) {
+            const std::string what = e.what();
+            EXPECT_NE(what.find("cannot write " + file.string() + ": File too large"), std::string::npos)
+                << what;
+        }
+    }
+    EXPECT_EQ(readFile(file), "Jello world!");
+    EXPECT_FALSE(fs::exists(dir / "frame.vtu.tmp"));
+    EXPECT_THROW(io::writeFileAtomically(file, [](std::ostream&) { return false; }), std::runtime_error);
+    EXPECT_EQ(readFile(file), "Jello world!");
+}
+
 TEST(OutputSafety, FailedFrameLeavesNoPartialFrameAndAWholeSeries) {
     const fs::path dir = freshDir("sph_omp_test_frame_fail");
     ParticleSet ps;

@@ -86,11 +86,11 @@ void addTransomBody(ParticleSet& out, const TransomParams& p, const TransomLayou
 // (type Body) towed with the ramp.
 void addTowedTank(CaseSetup& setup, const TransomParams& p, const TransomLayout& L, double wallTop,
                   const std::function<Real(Real)>& rhoAt) {
-    ParticleSet fluid;
-    addFluidBlock(fluid, Vec(0, -L.depth), Vec(L.tankLength, 0), L.dx, rhoAt);
-    for (int a = 0; a < fluid.size(); ++a)
-        if (!insideTransomBody(p, L.T, fluid.r[a].x() - L.transomStart, fluid.r[a].y(), -0.25 * L.dx))
-            setup.particles.add(fluid.r[a], Vec::Zero(), fluid.rho[a], fluid.m[a], ParticleType::Fluid);
+    forEachLatticePoint(Vec(0, -L.depth), Vec(L.tankLength, 0), L.dx, [&](const Vec& r) {
+        if (insideTransomBody(p, L.T, r.x() - L.transomStart, r.y(), -0.25 * L.dx)) return;
+        const Real rho = rhoAt(r.y());
+        setup.particles.add(r, Vec::Zero(), rho, rho * L.dx * L.dx, ParticleType::Fluid);
+    });
     addTransomBody(setup.particles, p, L, ParticleType::Body, rhoAt);
     addTankWalls(setup.particles, Vec(0, -L.depth), Vec(L.tankLength, wallTop), L.dx, rhoAt);
     setup.motion = PrescribedMotion{[L](Real t) { return Vec(L.bodySpeed(t), 0.0); }};
@@ -101,15 +101,13 @@ void addTowedTank(CaseSetup& setup, const TransomParams& p, const TransomLayout&
 void addOpenChannel(CaseSetup& setup, const TransomParams& p, const TransomLayout& L,
                     const std::function<Real(Real)>& rhoAt) {
     const double W = L.bufferWidth;
-    ParticleSet fluid;
-    addFluidBlock(fluid, Vec(-W, -L.depth), Vec(L.tankLength + W, 0), L.dx, rhoAt);
-    for (int a = 0; a < fluid.size(); ++a) {
-        const Vec& r = fluid.r[a];
-        if (insideTransomBody(p, L.T, r.x() - L.transomStart, r.y(), -0.25 * L.dx)) continue;
+    forEachLatticePoint(Vec(-W, -L.depth), Vec(L.tankLength + W, 0), L.dx, [&](const Vec& r) {
+        if (insideTransomBody(p, L.T, r.x() - L.transomStart, r.y(), -0.25 * L.dx)) return;
         const bool buffer = r.x() < 0.0 || r.x() > L.tankLength;
-        setup.particles.add(r, Vec::Zero(), fluid.rho[a], fluid.m[a],
+        const Real rho = rhoAt(r.y());
+        setup.particles.add(r, Vec::Zero(), rho, rho * L.dx * L.dx,
                             buffer ? ParticleType::Buffer : ParticleType::Fluid);
-    }
+    });
     addTransomBody(setup.particles, p, L, ParticleType::Wall, rhoAt);
     const double beltStart = -W - kWallLayers * L.dx;
     const double beltLength = L.tankLength + 2.0 * (W + kWallLayers * L.dx);

@@ -157,6 +157,7 @@ int main(int argc, char** argv) {
         const std::vector<io::ExtraField> extras = setup.extraFields;
         const double outputInterval = setup.outputInterval;
         Simulation sim(std::move(setup.particles), setup.settings, setup.motion);
+        const double setupBytesPerParticle = (peakResidentBytes() - rssBefore) / n;
         for (int i = 0; i < warmup; ++i) sim.step();
 
         // Timed blocks: wall time and the profile of each.
@@ -175,6 +176,9 @@ int main(int argc, char** argv) {
             integration.push_back(p1.integration - p0.integration);
             filter.push_back(p1.filter - p0.filter);
         }
+        // The stepping's own memory: the set-up (case, simulation) and the steps, before the term timings
+        // and the frame below add theirs.
+        const double stepBytesPerParticle = (peakResidentBytes() - rssBefore) / n;
         const double tBlock = median(wall);
         const double tRates = median(rates);
         const double evaluations = 2.0 * steps;
@@ -244,6 +248,8 @@ int main(int argc, char** argv) {
             {"frame_ms", 1e3 * tFrame},
             {"output_pct_at_interval", 100 * outputShare},
             {"bytes_per_particle", bytesPerParticle},
+            {"setup_bytes_per_particle", setupBytesPerParticle},
+            {"step_bytes_per_particle", stepBytesPerParticle},
         };
         std::cout << std::setprecision(4);
         for (const auto& [key, value] : row) {
