@@ -98,13 +98,15 @@ set output '$out/regime_map.png'
 set multiplot layout 3,2 title 'Transom regime against Fn_T (bars: the window halves; open: against the Froude number the body meets)'
 set grid
 set xlabel 'Fn_T'
-set key top left
+set key opaque box
 ok(v) = strcol(18) eq 'ok' ? v : 1/0
 set ylabel 'transom dry fraction'
 set yrange [0:1]
+set key bottom right
 plot '$csv' using 1:(ok(\$2)) with linespoints pt 7 title 'towing speed', '' using (ok(\$14)):2 with points pt 6 title 'met'
 set ylabel 'mean wetted height / T'
 set yrange [0:*]
+set key bottom left
 plot '$csv' using 1:(ok(\$3)) with linespoints pt 7 title 'towing speed', '' using (ok(\$14)):3 with points pt 6 title 'met'
 set key off
 set ylabel 'a1 / T'
