@@ -37,6 +37,7 @@ void checkCaseOptions(const CaseInfo& info, const RunOverrides& o) {
     if (o.depth && !info.takesWindow)
         throw std::invalid_argument("case '" + info.name + "' takes no --depth");
     if (o.tank && !info.takesWindow) throw std::invalid_argument("case '" + info.name + "' takes no --tank");
+    if (o.bow && !info.takesWindow) throw std::invalid_argument("case '" + info.name + "' takes no --bow");
     if (o.paperResolution && !info.hasPaperResolution)
         throw std::invalid_argument("case '" + info.name + "' has no paper resolution");
 }
@@ -60,6 +61,14 @@ std::string toString(Tank t) {
 
 std::map<std::string, Tank> tanksByName() {
     return {{toString(Tank::Towed), Tank::Towed}, {toString(Tank::Channel), Tank::Channel}};
+}
+
+std::string toString(Bow b) {
+    return b == Bow::Ramp ? "ramp" : "stem";
+}
+
+std::map<std::string, Bow> bowsByName() {
+    return {{toString(Bow::Stem), Bow::Stem}, {toString(Bow::Ramp), Bow::Ramp}};
 }
 
 void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {

@@ -42,6 +42,14 @@ std::string toString(Tank t);
 // Every tank by its toString name, for the command line.
 std::map<std::string, Tank> tanksByName();
 
+// The transom's bow: its bottom rises at 1:3 over 3 T to the still waterline and meets a vertical stem
+// there (the default; the body 10 T long), or goes on rising over 7.5 T to 1.5 T above the water (the
+// body 15 T long; cases/transom/README.md, "The bow's cavities").
+enum class Bow { Stem, Ramp };
+std::string toString(Bow b);
+// Every bow by its toString name, for the command line.
+std::map<std::string, Bow> bowsByName();
+
 // The run options the user may override; an empty value keeps the case's default.
 struct RunOverrides {
     std::optional<Scheme> scheme;            // applied first, then the options below
@@ -75,6 +83,7 @@ struct RunOverrides {
     std::optional<double> develop;             // transom: travel after the ramp before the window [lambda0]
     std::optional<double> depth;               // transom: water depth [lambda0]
     std::optional<Tank> tank;                  // transom: towed tank or open channel
+    std::optional<Bow> bow;                    // transom: the bow's shape
 };
 
 // Something a case records while it runs (front position, wave cuts, ...), in CSV in the output folder.

@@ -127,46 +127,50 @@ TEST(Transom, LayoutLeavesRoomForTheWakeAndTheBody) {
 // paper's 10.77) a spot 0.74 (0.65) dx from the nearest particle was left on the vertical face
 // until one particle closed it; the T/dx = 2.5 transom let a fluid particle in there.
 TEST(Transom, BodySurfaceHasNoHoles) {
-    for (double resolution : {2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 10.77}) { // 10.77: ~the paper's
-        TransomParams p;
-        p.froude = 2.0;
-        p.resolution = resolution;
-        const CaseSetup setup = makeTransomSetup(p, RunOverrides{}, "transom");
-        const TransomLayout L = transomLayout(p);
-        const double dx = L.dx;
-        const double T = L.T;
-        std::vector<Vec> body;
-        for (int i = 0; i < setup.particles.size(); ++i)
-            if (setup.particles.type[i] == ParticleType::Body) body.push_back(setup.particles.r[i]);
-        // The outline dx/2 inside, relative to the transom face, as a polyline.
-        const double in = 0.5 * dx;
-        const double knuckleX = (p.bodyLength - p.bowLength) * T;
-        const double slope = 1.0 / p.bowLength;
-        const double rise = in * std::sqrt(1.0 + slope * slope); // the inset slope lies this much higher
-        const std::vector<Vec> outline{
-            Vec(in, p.freeboard * T - in), Vec(in, -T + in), Vec(knuckleX - (rise - in) / slope, -T + in),
-            Vec(p.bodyLength * T - in, rise - slope * in), Vec(p.bodyLength * T - in, p.freeboard * T - in)};
-        double worst = 0.0;
-        Vec worstAt = Vec::Zero();
-        for (std::size_t k = 0; k + 1 < outline.size(); ++k) {
-            const Vec a = outline[k];
-            const Vec b = outline[k + 1];
-            const int steps = static_cast<int>(std::ceil((b - a).norm() / (0.05 * dx)));
-            for (int s = 0; s <= steps; ++s) {
-                const Vec q = a + (b - a) * (static_cast<double>(s) / steps);
-                const Vec at = q + Vec(L.transomStart, 0.0);
-                double nearest = 1e30;
-                for (const Vec& r : body) nearest = std::min(nearest, (r - at).norm());
-                if (nearest > worst) {
-                    worst = nearest;
-                    worstAt = q;
+    for (Bow bow : {Bow::Stem, Bow::Ramp})
+        for (double resolution : {2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 10.77}) { // 10.77: ~the paper's
+            TransomParams p;
+            p.froude = 2.0;
+            p.resolution = resolution;
+            p.bow = bow;
+            shapeBow(p);
+            const CaseSetup setup = makeTransomSetup(p, RunOverrides{}, "transom");
+            const TransomLayout L = transomLayout(p);
+            const double dx = L.dx;
+            const double T = L.T;
+            std::vector<Vec> body;
+            for (int i = 0; i < setup.particles.size(); ++i)
+                if (setup.particles.type[i] == ParticleType::Body) body.push_back(setup.particles.r[i]);
+            // The outline dx/2 inside, relative to the transom face, as a polyline.
+            const double in = 0.5 * dx;
+            const double knuckleX = (p.bodyLength - p.bowLength) * T;
+            const double slope = (1.0 + p.bowTop) / p.bowLength;
+            const double rise = in * std::sqrt(1.0 + slope * slope); // the inset slope lies this much higher
+            const std::vector<Vec> outline{Vec(in, p.freeboard * T - in), Vec(in, -T + in),
+                                           Vec(knuckleX - (rise - in) / slope, -T + in),
+                                           Vec(p.bodyLength * T - in, p.bowTop * T + rise - slope * in),
+                                           Vec(p.bodyLength * T - in, p.freeboard * T - in)};
+            double worst = 0.0;
+            Vec worstAt = Vec::Zero();
+            for (std::size_t k = 0; k + 1 < outline.size(); ++k) {
+                const Vec a = outline[k];
+                const Vec b = outline[k + 1];
+                const int steps = static_cast<int>(std::ceil((b - a).norm() / (0.05 * dx)));
+                for (int s = 0; s <= steps; ++s) {
+                    const Vec q = a + (b - a) * (static_cast<double>(s) / steps);
+                    const Vec at = q + Vec(L.transomStart, 0.0);
+                    double nearest = 1e30;
+                    for (const Vec& r : body) nearest = std::min(nearest, (r - at).norm());
+                    if (nearest > worst) {
+                        worst = nearest;
+                        worstAt = q;
+                    }
                 }
             }
+            EXPECT_LE(worst, 0.6 * dx)
+                << toString(bow) << " bow, T/dx = " << resolution << ": a hole at xi = " << worstAt.x() / T
+                << " T, y = " << worstAt.y() / T << " T (nearest body particle " << worst / dx << " dx away)";
         }
-        EXPECT_LE(worst, 0.6 * dx) << "T/dx = " << resolution << ": a hole at xi = " << worstAt.x() / T
-                                   << " T, y = " << worstAt.y() / T << " T (nearest body particle "
-                                   << worst / dx << " dx away)";
-    }
 }
 
 // The transom's walls hold suction (extrapolated pressure, no floor) with Monaghan's repulsion of

@@ -89,6 +89,12 @@ int main(int argc, char** argv) {
                    "an open channel whose inflow fixes the water's level and speed; no surge, a shorter "
                    "tank); default towed")
         ->transform(sph::cases::choiceOf(sph::cases::tanksByName()));
+    app.add_option("--bow", o.bow,
+                   "Transom: the bow's shape: stem (the bottom rises at 1:3 over 3 T to the still waterline, "
+                   "then a vertical stem; the water turning the stem's corner sheds cavities that run under "
+                   "the bottom at Fn_T 2.5) or ramp (the same slope over 7.5 T to 1.5 T above the water, the "
+                   "body 15 T long; no cavities, less surge: cases/transom/README.md); default stem")
+        ->transform(sph::cases::choiceOf(sph::cases::bowsByName()));
     app.add_option("--end-time", o.endTime, "Simulated time to run [s]; default: the case's");
     app.add_option("--output-interval", o.outputInterval,
                    "Simulated time between frames [s]; default: the case's");

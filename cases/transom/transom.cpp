@@ -25,16 +25,17 @@ double rampDistance(double U, double tRamp, double t) {
 
 // The body: kWallLayers layers of particles parallel to the sloped bow (the outer layer dx/2 inside
 // it), layer k running from the bottom's lattice row k (y = -T + (k + 1/2) dx) to the vertical face's
-// outer column (x = bow - dx/2) at a spacing of about dx, so that the bow's surface, the knuckle where
-// it meets the bottom and the stem where it meets the vertical face are as solid as a flat wall; the
-// rest of the outline filled on the dx lattice, except the lattice points closer than 3/4 dx to a
-// layer particle (and a hole that this leaves on the vertical face at some resolutions filled).
+// outer column (x = bow - dx/2) at a spacing of about dx, the outer one on up that column to the deck,
+// so that the bow's surface, the knuckle where it meets the bottom and the stem where it meets the
+// vertical face are as solid as a flat wall; the rest of the outline filled on the dx lattice, except
+// the lattice points closer than 3/4 dx to a layer particle (and a hole that this leaves on the
+// vertical face at some resolutions filled).
 void addTransomBody(ParticleSet& out, const TransomParams& p, const TransomLayout& L, ParticleType type,
                     const std::function<Real(Real)>& rhoAt) {
     const double T = L.T;
     const double dx = L.dx;
     const Vec knuckle(L.transomStart + (p.bodyLength - p.bowLength) * T, -T); // where the bottom turns up
-    const Vec slope(p.bowLength * T, T);
+    const Vec slope(p.bowLength * T, (1.0 + p.bowTop) * T);
     const Vec tangent = slope.normalized();
     const Vec inward(-tangent.y(), tangent.x()); // into the body
     auto inside = [&](const Vec& r) { return insideTransomBody(p, T, r.x() - L.transomStart, r.y(), 0.0); };
@@ -54,6 +55,16 @@ void addTransomBody(ParticleSet& out, const TransomParams& p, const TransomLayou
         for (int i = 1; i <= intervals; ++i) {
             const Vec r = start + (sBottom + (sTop - sBottom) * i / intervals) * tangent;
             if (inside(r)) layers.push_back(r);
+        }
+        // The vertical face above a slope that ends above the water (the ramp bow): the outer layer goes
+        // on up its outer column to the deck at a spacing of about dx, so that the face is as solid as
+        // the slope whatever the body's length in dx (where it is not whole, no lattice column lies on
+        // the face). The stem bow keeps the lattice there (and the hole's fix below).
+        if (k == 0 && p.bowTop > 0.0) {
+            const Vec stem = start + sTop * tangent;
+            const double top = p.freeboard * T - 0.5 * dx;
+            const int up = static_cast<int>(std::lround((top - stem.y()) / dx));
+            for (int i = 1; i <= up; ++i) layers.emplace_back(faceX, stem.y() + (top - stem.y()) * i / up);
         }
     }
     ParticleSet lattice;
@@ -184,7 +195,8 @@ bool insideTransomBody(const TransomParams& p, double T, double xRel, double y, 
     const double length = p.bodyLength * T;
     if (xRel < inset || xRel > length - inset || y > p.freeboard * T - inset) return false;
     const double bowStart = length - p.bowLength * T;
-    const double bottom = xRel <= bowStart ? -T : -T * (length - xRel) / (p.bowLength * T);
+    const double bottom =
+        xRel <= bowStart ? -T : -T + (1.0 + p.bowTop) * T * (xRel - bowStart) / (p.bowLength * T);
     // Inset measured vertically on the sloped part: close enough for a slope of 1:3.
     return y > bottom + inset;
 }
@@ -202,12 +214,26 @@ double transomFluidArea(const TransomParams& p) {
     unit.draft = 1.0;
     unit.resolution = 1e6; // no snapping
     const TransomLayout L = transomLayout(unit);
-    const double submerged = (p.bodyLength - p.bowLength) + 0.5 * p.bowLength;
+    const double submerged = (p.bodyLength - p.bowLength) + 0.5 * p.bowLength / (1.0 + p.bowTop);
     return L.tankLength * L.depth - submerged;
+}
+
+void shapeBow(TransomParams& p) {
+    if (p.bow == Bow::Stem) {
+        p.bowLength = 3.0;
+        p.bowTop = 0.0;
+        p.bodyLength = 10.0;
+    } else { // the same slope on up to 1.5 T above the water, the flat bottom 7.5 T long
+        p.bowLength = 7.5;
+        p.bowTop = 1.5;
+        p.bodyLength = 15.0;
+    }
 }
 
 CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::string& name) {
     p.froude = checkedOption(o.froude, "--froude", 0.5, 6.0, p.froude);
+    if (o.bow) p.bow = *o.bow;
+    shapeBow(p);
     if (o.tank) {
         p.tank = *o.tank;
         if (p.tank == Tank::Channel) p.developLengths = p.channelDevelopLengths; // the channel's default
@@ -287,14 +313,19 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     setup.configKeys.emplace_back("develop", p.developLengths);
     setup.configKeys.emplace_back("depth", p.depthOverLambda0);
     setup.configWords.emplace_back("tank", toString(p.tank));
+    setup.configWords.emplace_back("bow", toString(p.bow));
 
     std::ostringstream note;
     note << std::setprecision(4) << "Fn_T = " << p.froude << ", T = " << L.T << " m, U = " << L.U
          << " m/s, lambda0 = " << L.lambda0 / L.T << " T, finite-depth lambda = " << L.lambdaDepth / L.lambda0
-         << " lambda0; body " << p.bodyLength << " T long (sloped bow " << p.bowLength << " T), freeboard "
-         << p.freeboard << " T; " << (L.channel ? "open channel " : "towing tank ") << L.tankLength / L.T
-         << " T x depth " << L.depth / L.T << " T; ramp " << p.rampTime << " T/U; window " << L.windowStart
-         << "-" << L.endTime << " s; effective Reynolds number U T / nu = "
+         << " lambda0; body " << p.bodyLength << " T long, " << toString(p.bow)
+         << " bow (its bottom sloping up at 1:" << p.bowLength / (1.0 + p.bowTop) << " over the last "
+         << p.bowLength << " T to "
+         << (p.bowTop > 0.0 ? shortNumber(p.bowTop) + " T above the water" : std::string("the waterline"))
+         << "), freeboard " << p.freeboard << " T; " << (L.channel ? "open channel " : "towing tank ")
+         << L.tankLength / L.T << " T x depth " << L.depth / L.T << " T; ramp " << p.rampTime
+         << " T/U; window " << L.windowStart << "-" << L.endTime
+         << " s; effective Reynolds number U T / nu = "
          << effectiveReynoldsNumber(L.U, L.T, s.h(), s.alpha, s.eos.c0);
     setup.notes.push_back(note.str());
     return setup;

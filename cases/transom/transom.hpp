@@ -11,12 +11,14 @@ namespace sph::cases {
 
 // Lengths in units of the draft T, times in units of T / U, unless stated.
 struct TransomParams {
-    double froude = 2.5;                 // Fn_T = U / sqrt(g T) [-]
-    double draft = 1.0;                  // T [m]
-    double resolution = 3.0;             // particles across the draft, T / dx [-]
-    double bodyLength = 10.0;            // body length L_b / T, transom to bow
-    double bowLength = 3.0;              // length of the sloped bow / T: the bottom rises from -T to 0
-    double freeboard = 4.0;              // body top above still water / T (run-up U^2/2g 3.1 T, Fn 2.5)
+    double froude = 2.5;      // Fn_T = U / sqrt(g T) [-]
+    double draft = 1.0;       // T [m]
+    double resolution = 3.0;  // particles across the draft, T / dx [-]
+    Bow bow = Bow::Stem;      // the bow's shape; makeTransomSetup sets the three lengths below from it
+    double bodyLength = 10.0; // body length L_b / T, transom to bow
+    double bowLength = 3.0;   // length of the sloped bow / T: the bottom rises from -T to bowTop
+    double bowTop = 0.0;      // where the sloped bow meets the vertical stem, above still water / T
+    double freeboard = 4.0;   // body top above still water / T (run-up U^2/2g 3.1 T, Fn 2.5)
     double depthOverLambda0 = 1.0 / 3.0; // water depth / lambda0
     double rampTime = 5.0;               // speed ramp (1 - cos) / 2 over this time [T / U]
     double startGap = 0.25;              // initial transom distance from the back wall / lambda0
@@ -87,6 +89,9 @@ bool insideTransomBody(const TransomParams& p, double T, double xRel, double y, 
 // The rule for "a fluid particle inside the body" (the probe's count and the health monitor's check):
 // r lies deeper than dx/2 inside the outline of the body at time t.
 bool deepInsideTransomBody(const TransomParams& p, const TransomLayout& L, const Vec& r, double t);
+
+// Sets the body's lengths (bodyLength, bowLength, bowTop) for p.bow.
+void shapeBow(TransomParams& p);
 
 struct CaseSetup;
 struct RunOverrides;
