@@ -26,9 +26,8 @@ namespace {
 class StreamWriter : public vtkXMLUnstructuredGridWriter {
   public:
     static StreamWriter* New();
-    vtkTypeMacro(StreamWriter, vtkXMLUnstructuredGridWriter) void writeTo(std::ostream* out) {
-        this->Stream = out;
-    }
+    void writeTo(std::ostream* out) { this->Stream = out; }
+    vtkTypeMacro(StreamWriter, vtkXMLUnstructuredGridWriter)
 };
 vtkStandardNewMacro(StreamWriter);
 

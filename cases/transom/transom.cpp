@@ -25,11 +25,11 @@ double rampDistance(double U, double tRamp, double t) {
 
 // The body: kWallLayers layers of particles parallel to the sloped bow (the outer layer dx/2 inside
 // it), layer k running from the bottom's lattice row k (y = -T + (k + 1/2) dx) to the vertical face's
-// outer column (x = bow - dx/2) at a spacing of about dx, the outer one on up that column to the deck,
-// so that the bow's surface, the knuckle where it meets the bottom and the stem where it meets the
-// vertical face are as solid as a flat wall; the rest of the outline filled on the dx lattice, except
-// the lattice points closer than 3/4 dx to a layer particle (and a hole that this leaves on the
-// vertical face at some resolutions filled).
+// outer column (x = bow - dx/2) at a spacing of about dx (the outer one on up that column to the deck
+// where the slope ends above the water, the ramp bow), so that the bow's surface, the knuckle where
+// it meets the bottom and the stem where it meets the vertical face are as solid as a flat wall; the
+// rest of the outline filled on the dx lattice, except the lattice points closer than 3/4 dx to a
+// layer particle (and a hole that this leaves on the vertical face at some resolutions filled).
 void addTransomBody(ParticleSet& out, const TransomParams& p, const TransomLayout& L, ParticleType type,
                     const std::function<Real(Real)>& rhoAt) {
     const double T = L.T;
