@@ -9,19 +9,24 @@ namespace {
 
 void fillLattice(ParticleSet& ps, const Vec& lo, const Vec& hi, Real dx, ParticleType t,
                  const std::function<Real(Real)>& rhoAt) {
-    forEachLatticePoint(lo, hi, dx, [&](const Vec& x) {
-        const Real rho = rhoAt(x.y());
-        ps.add(x, Vec::Zero(), rho, rho * dx * dx, t);
-    });
+    addLatticeParticles(ps, lo, hi, dx, rhoAt, [t](const Vec&) { return t; });
 }
 
 } // namespace
 
-void forEachLatticePoint(const Vec& lo, const Vec& hi, Real dx, const std::function<void(const Vec&)>& f) {
+void addLatticeParticles(ParticleSet& ps, const Vec& lo, const Vec& hi, Real dx,
+                         const std::function<Real(Real)>& rhoAt,
+                         const std::function<std::optional<ParticleType>(const Vec&)>& typeAt) {
     const int nx = static_cast<int>(std::lround((hi.x() - lo.x()) / dx));
     const int ny = static_cast<int>(std::lround((hi.y() - lo.y()) / dx));
     for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) f(lo + Vec((i + 0.5) * dx, (j + 0.5) * dx));
+        for (int i = 0; i < nx; ++i) {
+            const Vec x = lo + Vec((i + 0.5) * dx, (j + 0.5) * dx);
+            const std::optional<ParticleType> t = typeAt(x);
+            if (!t) continue;
+            const Real rho = rhoAt(x.y());
+            ps.add(x, Vec::Zero(), rho, rho * dx * dx, *t);
+        }
 }
 
 Real snapToLattice(Real length, Real dx) {

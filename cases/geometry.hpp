@@ -5,6 +5,7 @@
 #include "solver/particles.hpp"
 
 #include <functional>
+#include <optional>
 
 namespace sph::cases {
 
@@ -19,9 +20,12 @@ Real snapToLattice(Real length, Real dx);
 // with gravity g: rho = EOS^-1(rho0 g (ySurface - y)), and rho0 above the surface.
 Real hydrostaticDensity(const TaitEos& eos, Real g, Real ySurface, Real y);
 
-// Calls f(x) for every point x = lo + ((i + 1/2) dx, (j + 1/2) dx) of the dx lattice in [lo, hi], row by
-// row from lo: for a case that keeps only some of them, without a particle set of all of them first.
-void forEachLatticePoint(const Vec& lo, const Vec& hi, Real dx, const std::function<void(const Vec&)>& f);
+// Adds a particle, density rhoAt(y) and mass rho dx^2, at every point x = lo + ((i + 1/2) dx,
+// (j + 1/2) dx) of the dx lattice in [lo, hi] for which typeAt(x) gives a type, row by row from lo: for
+// a case that keeps only some of the points, without a particle set of all of them first.
+void addLatticeParticles(ParticleSet& ps, const Vec& lo, const Vec& hi, Real dx,
+                         const std::function<Real(Real)>& rhoAt,
+                         const std::function<std::optional<ParticleType>(const Vec&)>& typeAt);
 
 // Fills [lo, hi] with fluid particles at (lo + (i + 1/2) dx, lo + (j + 1/2) dx), density rhoAt(y),
 // mass rho dx^2.

@@ -97,11 +97,12 @@ void addTransomBody(ParticleSet& out, const TransomParams& p, const TransomLayou
 // (type Body) towed with the ramp.
 void addTowedTank(CaseSetup& setup, const TransomParams& p, const TransomLayout& L, double wallTop,
                   const std::function<Real(Real)>& rhoAt) {
-    forEachLatticePoint(Vec(0, -L.depth), Vec(L.tankLength, 0), L.dx, [&](const Vec& r) {
-        if (insideTransomBody(p, L.T, r.x() - L.transomStart, r.y(), -0.25 * L.dx)) return;
-        const Real rho = rhoAt(r.y());
-        setup.particles.add(r, Vec::Zero(), rho, rho * L.dx * L.dx, ParticleType::Fluid);
-    });
+    addLatticeParticles(setup.particles, Vec(0, -L.depth), Vec(L.tankLength, 0), L.dx, rhoAt,
+                        [&](const Vec& r) -> std::optional<ParticleType> {
+                            if (insideTransomBody(p, L.T, r.x() - L.transomStart, r.y(), -0.25 * L.dx))
+                                return std::nullopt;
+                            return ParticleType::Fluid;
+                        });
     addTransomBody(setup.particles, p, L, ParticleType::Body, rhoAt);
     addTankWalls(setup.particles, Vec(0, -L.depth), Vec(L.tankLength, wallTop), L.dx, rhoAt);
     setup.motion = PrescribedMotion{[L](Real t) { return Vec(L.bodySpeed(t), 0.0); }};
@@ -112,13 +113,13 @@ void addTowedTank(CaseSetup& setup, const TransomParams& p, const TransomLayout&
 void addOpenChannel(CaseSetup& setup, const TransomParams& p, const TransomLayout& L,
                     const std::function<Real(Real)>& rhoAt) {
     const double W = L.bufferWidth;
-    forEachLatticePoint(Vec(-W, -L.depth), Vec(L.tankLength + W, 0), L.dx, [&](const Vec& r) {
-        if (insideTransomBody(p, L.T, r.x() - L.transomStart, r.y(), -0.25 * L.dx)) return;
-        const bool buffer = r.x() < 0.0 || r.x() > L.tankLength;
-        const Real rho = rhoAt(r.y());
-        setup.particles.add(r, Vec::Zero(), rho, rho * L.dx * L.dx,
-                            buffer ? ParticleType::Buffer : ParticleType::Fluid);
-    });
+    addLatticeParticles(setup.particles, Vec(-W, -L.depth), Vec(L.tankLength + W, 0), L.dx, rhoAt,
+                        [&](const Vec& r) -> std::optional<ParticleType> {
+                            if (insideTransomBody(p, L.T, r.x() - L.transomStart, r.y(), -0.25 * L.dx))
+                                return std::nullopt;
+                            const bool buffer = r.x() < 0.0 || r.x() > L.tankLength;
+                            return buffer ? ParticleType::Buffer : ParticleType::Fluid;
+                        });
     addTransomBody(setup.particles, p, L, ParticleType::Wall, rhoAt);
     const double beltStart = -W - kWallLayers * L.dx;
     const double beltLength = L.tankLength + 2.0 * (W + kWallLayers * L.dx);
