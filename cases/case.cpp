@@ -86,6 +86,11 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
         s.densityDiffusion = 0.0;
         s.tensionControl = false;
     }
+    // The case's shifting coefficient is delta+-SPH's A = 4 CFL Ma (Sun et al. 2017: CFL Ma (2h)^2 / h^2)
+    // at the case's CFL and c0: a shift per step, so it follows them (the shift per unit of time, about
+    // U dt h, stays the same when c0 or the CFL number change). An explicit --shifting is taken as given.
+    const double caseCfl = s.cfl;
+    const double caseC0 = s.eos.c0;
     s.alpha = checkedOption(o.alpha, "--alpha", 0.0, 10.0, s.alpha);
     s.boundaryViscosity =
         checkedOption(o.boundaryViscosity, "--boundary-viscosity", 0.0, 10.0, s.boundaryViscosity);
@@ -101,6 +106,7 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     if (o.xsphWalls) s.xsphAgainstWalls = *o.xsphWalls;
     s.densityBand = checkedOption(o.densityBand, "--density-band", 1e-4, 10.0, s.densityBand);
     s.wallRepulsion = checkedOption(o.wallRepulsion, "--wall-repulsion", 0.0, 1e6, s.wallRepulsion);
+    if (!o.shifting) s.shifting *= (s.cfl / caseCfl) * (caseC0 / s.eos.c0);
     s.shifting = checkedOption(o.shifting, "--shifting", 0.0, 1.0, s.shifting);
     if (o.shiftingSurface) s.shiftNearSurface = *o.shiftingSurface;
     s.shiftingMaxPressure = checkedOption(o.shiftingMaxPressure, "--shifting-max-pressure", -1e12, 1e12,

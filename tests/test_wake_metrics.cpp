@@ -212,6 +212,26 @@ TEST(Transom, WallsAndShiftingAtEveryResolution) {
     EXPECT_EQ(chosen.settings.boundaryViscosity, 1.0);
 }
 
+// The case's shifting coefficient is delta+-SPH's A = 4 CFL Ma (Sun et al. 2017), 0.08 at the case's CFL
+// 0.2 and c0 = 10 U: a shift per step, so with a stiffer fluid or a larger step it follows CFL / c0 and
+// the shift per unit of time stays the same; an explicit --shifting is taken as given.
+TEST(Transom, ShiftingFollowsTheSoundSpeedAndTheCourantNumber) {
+    TransomParams p;
+    p.froude = 2.5;
+    p.resolution = 2.0;
+    RunOverrides o;
+    o.c0Factor = 40.0;
+    EXPECT_DOUBLE_EQ(makeTransomSetup(p, o, "transom_fn2.5").settings.shifting, 0.02);
+    o.cfl = 0.3;
+    EXPECT_DOUBLE_EQ(makeTransomSetup(p, o, "transom_fn2.5").settings.shifting, 4.0 * 0.3 * (1.0 / 40.0));
+    o.shifting = 0.05;
+    EXPECT_EQ(makeTransomSetup(p, o, "transom_fn2.5").settings.shifting, 0.05);
+    RunOverrides c0;
+    const double u = 2.5 * std::sqrt(9.81 * 1.0);
+    c0.c0 = 20.0 * u;
+    EXPECT_NEAR(makeTransomSetup(p, c0, "transom_fn2.5").settings.shifting, 0.04, 1e-12);
+}
+
 // --scheme paper sets the paper's model (dynamic boundary particles floored at rho0, no-slip walls, no
 // repulsion, no shifting) over the case's choices; single options given with it refine it.
 TEST(Transom, PaperSchemeAndItsRefinements) {

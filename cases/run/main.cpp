@@ -118,7 +118,9 @@ int main(int argc, char** argv) {
         "--shifting", o.shifting,
         "Particle shifting after each step, delta r = -A h^2 grad C, away from the free surface "
         "(keeps the water from tearing where it is in tension): the coefficient A [-], 0 = off; "
-        "default: the case's (transom 0.08, which keeps the water on the body's flat bottom; the others 0)");
+        "default: the case's (transom 0.08 at its CFL 0.2 and c0 = 10 U, which keeps the water on the body's "
+        "flat bottom; the others 0), in proportion to CFL / c0 when --cfl or --c0 change it (delta+-SPH's "
+        "A = 4 CFL Ma, Sun et al. 2017: the same shift per unit of time)");
     app.add_option("--shifting-surface", o.shiftingSurface,
                    "What shifting does within the kernel support of the free surface: dropped (no shift "
                    "there, Lind et al. 2012) or tangential (the shift's part along the surface, delta+-SPH, "
