@@ -1,6 +1,7 @@
 // Unit tests of the rules that read the transom's flow: the free surface, the wetted face, the water
 // under the bottom and ahead of the bow.
 #include "cases/transom/bottom_contact.hpp"
+#include "cases/transom/bottom_pressure.hpp"
 #include "cases/transom/face_wetting.hpp"
 #include "cases/transom/free_surface.hpp"
 #include "cases/transom/transom_probe.hpp"
@@ -120,6 +121,26 @@ TEST(BottomContact, GapsUnderAFlatBottom) {
     // Gaps 0, 0.6 and, with no water above yMin, bottom - yMin = 3: mean 1.2; one station of three wet.
     EXPECT_NEAR(c.meanGap, (0.0 + 0.6 + 3.0) / 3.0, 1e-9);
     EXPECT_NEAR(c.wettedFraction, 1.0 / 3.0, 1e-12);
+}
+
+// The pressure under a flat bottom at y = -1 less hydrostatic: still water's hydrostatic pressure reads 0,
+// a uniform excess reads itself; only the water within the depth below the bottom and between x0 and x1
+// counts (the water beside it, above it and deeper carries a different pressure here), and none gives NaN.
+TEST(BottomPressure, ThePressureUnderTheBottomLessHydrostatic) {
+    const double rho0g = 1000.0 * 9.81, dx = 0.1;
+    std::vector<Vec> fluid;
+    std::vector<Real> still, raised;
+    for (int i = 0; i < 40; ++i)
+        for (int j = 0; j < 30; ++j) {
+            const Vec r(-1.0 + (i + 0.5) * dx, -3.0 + (j + 0.5) * dx);
+            const bool counted = r.x() >= 0.0 && r.x() <= 2.0 && r.y() < -1.0 && r.y() >= -2.0;
+            fluid.push_back(r);
+            still.push_back(-rho0g * r.y());
+            raised.push_back(-rho0g * r.y() + (counted ? 500.0 : 1e6));
+        }
+    EXPECT_NEAR(bottomPressure(fluid, still, 0.0, 2.0, -1.0, 1.0, rho0g), 0.0, 1e-9);
+    EXPECT_NEAR(bottomPressure(fluid, raised, 0.0, 2.0, -1.0, 1.0, rho0g), 500.0, 1e-9);
+    EXPECT_TRUE(std::isnan(bottomPressure(fluid, still, 5.0, 6.0, -1.0, 1.0, rho0g)));
 }
 
 // Water ahead of the bow: a layer whose surface stands at 0.3 for x in [0, 4) and at 0.1 for x in [4, 8),

@@ -146,9 +146,11 @@ TEST(OpenChannel, InflowAnswersTheLevelOverItsZone) {
     const Real expected = -c.U + std::sqrt(9.81 / c.depth) * c.dx;
     EXPECT_NEAR(c.channel.inflowVelocity(1.0).x(), expected, 1e-3);
     c.channel.applyBufferVelocity(raised, 1.0);
-    for (int a = 0; a < raised.size(); ++a)
-        if (raised.type[a] == ParticleType::Buffer && raised.r[a].x() > c.length)
+    for (int a = 0; a < raised.size(); ++a) {
+        if (raised.type[a] == ParticleType::Buffer && raised.r[a].x() > c.length) {
             EXPECT_NEAR(raised.v[a].x(), expected, 1e-3);
+        }
+    }
     // Without a zone the inflow is the stream's, whatever the level.
     c.channel.inflowZone = 0.0;
     c.channel.exchange(raised, 1.0);

@@ -98,6 +98,10 @@ TEST(Rewindow, RunsOwnWindowGivesTheProbesStatistics) {
     EXPECT_GT(w.upstream.level, -0.1); // measured, not NaN: the water ahead of the bow is found
     expectClose(w.meanDrag, r.results.meanDrag, "drag");
     EXPECT_GT(r.results.meanDrag, 0.0) << "the water resists the body's start";
+    expectClose(w.bottomPressureMean, r.results.bottomPressureMean, "pressure under the bottom");
+    expectClose(w.bottomPressureStd, r.results.bottomPressureStd, "its standard deviation");
+    EXPECT_FALSE(std::isnan(r.results.bottomPressureMean)) << "the water under the bottom is found";
+    EXPECT_GT(r.results.bottomPressureStd, 0.0);
 }
 
 TEST(Rewindow, ShorterWindowTakesItsOwnSamples) {
@@ -150,4 +154,33 @@ TEST(Rewindow, WindowPastTheEndOrNoRunIsRefused) {
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("metrics.csv"), std::string::npos) << e.what();
     }
+}
+
+// A run written before the probe measured the pressure under the bottom (eta.csv without its column, the
+// stations right after the drag) reads back with the same statistics and no pressure (NaN).
+TEST(Rewindow, ARunWithoutThePressureColumnReadsBack) {
+    const fs::path old = fs::temp_directory_path() / "sph_omp_rewindow_without_pressure";
+    fs::remove_all(old);
+    fs::create_directories(old);
+    fs::copy_file(shortRun().dir / "metrics.csv", old / "metrics.csv");
+    std::ifstream in(shortRun().dir / "eta.csv");
+    std::ofstream out(old / "eta.csv");
+    std::string line;
+    while (std::getline(in, line)) { // drop the tenth column
+        size_t start = 0;
+        for (int c = 0; c < 9; ++c) start = line.find(',', start) + 1;
+        out << line.substr(0, start) << line.substr(line.find(',', start) + 1) << '\n';
+    }
+    out.close();
+    const cases::RecordedTransomRun now = cases::readTransomRun(shortRun().dir);
+    const cases::RecordedTransomRun before = cases::readTransomRun(old);
+    ASSERT_EQ(before.xi, now.xi);
+    const cases::WindowStatistics a = cases::statisticsOver(now, now.windowStart, now.windowEnd);
+    const cases::WindowStatistics b = cases::statisticsOver(before, before.windowStart, before.windowEnd);
+    EXPECT_EQ(b.dryFraction, a.dryFraction);
+    EXPECT_EQ(b.meanDrag, a.meanDrag);
+    EXPECT_EQ(b.crests.a1, a.crests.a1);
+    EXPECT_FALSE(std::isnan(a.bottomPressureMean));
+    EXPECT_TRUE(std::isnan(b.bottomPressureMean));
+    EXPECT_TRUE(std::isnan(b.bottomPressureStd));
 }

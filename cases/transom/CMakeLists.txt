@@ -1,7 +1,7 @@
-# The transom stern: the case, its probe, the wake metrics and the free-surface, face-wetting and
-# bottom-contact rules.
+# The transom stern: the case, its probe, the wake metrics and the free-surface, face-wetting,
+# bottom-contact and bottom-pressure rules.
 add_library(sph_transom transom.cpp transom_probe.cpp free_surface.cpp face_wetting.cpp bottom_contact.cpp
-  wake_metrics.cpp window_statistics.cpp rewindow.cpp upstream_state.cpp)
+  bottom_pressure.cpp wake_metrics.cpp window_statistics.cpp rewindow.cpp upstream_state.cpp)
 target_link_libraries(sph_transom PUBLIC sph_case_api)
 
 # The wake statistics of a finished run over other windows (the developed-wake study).

@@ -16,8 +16,9 @@ namespace sph::cases {
 namespace {
 
 // eta.csv: t, transom x, wetted height, fluid in body, gap, share wetted, upstream level and speed, drag,
+// the pressure under the bottom (from 2026-12-18, session 19; before it the stations followed the drag),
 // stations
-constexpr int kFirstStation = 9;
+constexpr int kDragColumn = 8;
 
 double metric(const std::map<std::string, double>& m, const std::string& name,
               const std::filesystem::path& f) {
@@ -56,9 +57,11 @@ RecordedTransomRun readTransomRun(const std::filesystem::path& dir) {
 
     const std::filesystem::path etaFile = dir / "eta.csv";
     const io::CsvTable eta = io::readCsvTable(etaFile);
-    if (eta.columns.size() <= kFirstStation || eta.columns[kFirstStation - 1] != "drag_N_per_m")
+    if (eta.columns.size() <= kDragColumn + 1 || eta.columns[kDragColumn] != "drag_N_per_m")
         throw std::runtime_error(etaFile.string() + ": not the columns of a transom probe's eta.csv");
-    for (size_t c = kFirstStation; c < eta.columns.size(); ++c) {
+    const bool withPressure = eta.columns[kDragColumn + 1] == "bottom_pressure_Pa";
+    const size_t firstStation = kDragColumn + (withPressure ? 2 : 1);
+    for (size_t c = firstStation; c < eta.columns.size(); ++c) {
         const std::string& name = eta.columns[c]; // eta_xi<xi/T>T
         if (name.rfind("eta_xi", 0) != 0 || name.back() != 'T')
             throw std::runtime_error(etaFile.string() + ": column '" + name + "' is not a station");
@@ -66,8 +69,9 @@ RecordedTransomRun readTransomRun(const std::filesystem::path& dir) {
     }
     for (const std::vector<double>& row : eta.rows) {
         run.time.push_back(row[0]);
-        run.samples.add(std::vector<double>(row.begin() + kFirstStation, row.end()), row[2], row[4], row[5],
-                        UpstreamState{row[6], row[7]}, row[8]);
+        run.samples.add(std::vector<double>(row.begin() + firstStation, row.end()), row[2], row[4], row[5],
+                        UpstreamState{row[6], row[7]}, row[kDragColumn],
+                        withPressure ? row[kDragColumn + 1] : std::nan(""));
     }
     return run;
 }
@@ -90,7 +94,7 @@ WindowStatistics statisticsOver(const RecordedTransomRun& run, double start, dou
             in.add(run.samples.eta[k], run.samples.wettedHeight[k], run.samples.bottomGap[k],
                    run.samples.bottomWetted[k],
                    UpstreamState{run.samples.upstreamLevel[k], run.samples.upstreamSpeed[k]},
-                   run.samples.drag[k]);
+                   run.samples.drag[k], run.samples.bottomPressure[k]);
     if (in.size() == 0) {
         std::ostringstream msg;
         msg << "no sample between " << start << " s and " << end << " s";

@@ -33,7 +33,8 @@ std::vector<std::string> TransomProbe::csvColumns() const {
                                      "bottom_wetted_fraction",
                                      "upstream_level_m",
                                      "upstream_speed_m_per_s",
-                                     "drag_N_per_m"};
+                                     "drag_N_per_m",
+                                     "bottom_pressure_Pa"};
     for (double xi : xi_) {
         std::ostringstream name;
         name << "eta_xi" << xi / layout_.T << "T";
@@ -52,7 +53,8 @@ void TransomProbe::open(const std::filesystem::path& dir) {
 }
 
 void TransomProbe::save(io::CheckpointWriter& out) {
-    out.put(std::string("transom probe 5")); // 2: bottom contact; 3: its share wetted; 4: upstream; 5: drag
+    // 2: bottom contact; 3: its share wetted; 4: upstream; 5: drag; 6: the pressure under the bottom
+    out.put(std::string("transom probe 6"));
     out.put(nextSample_);
     out.put(results_.maxFluidInBody);
     out.put<std::uint64_t>(window_.eta.size());
@@ -63,6 +65,7 @@ void TransomProbe::save(io::CheckpointWriter& out) {
     out.put(window_.upstreamLevel);
     out.put(window_.upstreamSpeed);
     out.put(window_.drag);
+    out.put(window_.bottomPressure);
     out.put(dragImpulse_);
     out.put(dragTime_);
     out.put(csv_->bytes());
@@ -72,7 +75,7 @@ void TransomProbe::save(io::CheckpointWriter& out) {
 
 void TransomProbe::resume(const std::filesystem::path& dir, io::CheckpointReader& in) {
     dir_ = dir;
-    in.expect("transom probe 5");
+    in.expect("transom probe 6");
     nextSample_ = in.get<double>();
     results_.maxFluidInBody = in.get<int>();
     window_.eta.resize(in.getCount(sizeof(std::uint64_t)));
@@ -83,6 +86,7 @@ void TransomProbe::resume(const std::filesystem::path& dir, io::CheckpointReader
     in.get(window_.upstreamLevel);
     in.get(window_.upstreamSpeed);
     in.get(window_.drag);
+    in.get(window_.bottomPressure);
     dragImpulse_ = in.get<double>();
     dragTime_ = in.get<double>();
     csv_ = std::make_unique<io::CsvWriter>(dir / "eta.csv", csvColumns(), in.get<std::uintmax_t>());
@@ -112,12 +116,15 @@ void TransomProbe::sample(const Simulation& sim) {
     const ParticleSet& ps = sim.particles();
     const double xt = layout_.transomX(t);
     std::vector<Vec> fluid, velocity;
+    std::vector<Real> pressure;
     fluid.reserve(ps.size());
     velocity.reserve(ps.size());
+    pressure.reserve(ps.size());
     int inBody = 0;
     for (int a = 0; a < ps.size(); ++a) {
         if (!ps.isFluid(a)) continue;
         fluid.push_back(ps.r[a]);
+        pressure.push_back(ps.p[a]);
         velocity.push_back(ps.v[a] + Vec(layout_.frameSpeed(t), 0.0)); // the tank's frame
         inBody += deepInsideTransomBody(p_, layout_, ps.r[a], t);
     }
@@ -130,6 +137,10 @@ void TransomProbe::sample(const Simulation& sim) {
     for (double ahead : bottomAhead_) bottomXs.push_back(xt + ahead);
     const BottomContact bottom =
         bottomContact(fluid, bottomXs, -layout_.T, kDryHeight * layout_.T, stationRule_);
+    // The water within T below the flat bottom, half a draft clear of the transom's edge and the knuckle.
+    const double underBottom = bottomPressure(fluid, pressure, xt + 0.5 * layout_.T,
+                                              xt + (p_.bodyLength - p_.bowLength - 0.5) * layout_.T,
+                                              -layout_.T, layout_.T, sim.settings().eos.rho0 * layout_.g);
     const double bow = xt + p_.bodyLength * layout_.T;
     const UpstreamState upstream = upstreamState(
         fluid, velocity, bow + kUpstreamFrom * layout_.T,
@@ -144,8 +155,9 @@ void TransomProbe::sample(const Simulation& sim) {
                             bottom.wettedFraction,
                             upstream.level,
                             upstream.speed,
-                            dragTime_ > 0.0 ? dragImpulse_ / dragTime_ : std::nan("")};
-    const double drag = row.back();
+                            dragTime_ > 0.0 ? dragImpulse_ / dragTime_ : std::nan(""),
+                            underBottom};
+    const double drag = row[8];
     dragImpulse_ = dragTime_ = 0.0;
     row.insert(row.end(), eta.begin(), eta.end());
     csv_->writeRow(row);
@@ -154,7 +166,7 @@ void TransomProbe::sample(const Simulation& sim) {
         matrix_ << ' ' << (std::isnan(e) ? std::string("NaN") : std::to_string(e / layout_.T));
     matrix_ << '\n' << std::flush;
     if (t >= layout_.windowStart)
-        window_.add(eta, wetted, bottom.meanGap, bottom.wettedFraction, upstream, drag);
+        window_.add(eta, wetted, bottom.meanGap, bottom.wettedFraction, upstream, drag, underBottom);
 }
 
 void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
@@ -174,6 +186,7 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
     }
     static_cast<WindowStatistics&>(r) = windowStatistics(xi_, window_, layout_.lambda0, kDryHeight * T);
     const double dragScale = sim.settings().eos.rho0 * layout_.g * T * T; // rho g T^2 [N/m]
+    const double pressureScale = sim.settings().eos.rho0 * layout_.g * T; // rho g T [Pa]
     r.effectiveFroude = effectiveFroude(layout_.U, T, layout_.g, r.upstream);
 
     io::CsvWriter profile(dir_ / "profile.csv",
@@ -211,6 +224,8 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
         {"upstream_speed_over_U", r.upstream.speed / layout_.U},
         {"effective_froude", r.effectiveFroude},
         {"drag_over_rho_g_T2", r.meanDrag / dragScale},
+        {"bottom_pressure_over_rho_g_T", r.bottomPressureMean / pressureScale},
+        {"bottom_pressure_std_over_rho_g_T", r.bottomPressureStd / pressureScale},
         {"max_fluid_in_body", r.maxFluidInBody},
         {"boundary_particles_lost", r.boundaryLost},
         {"draft_m", T},
@@ -247,7 +262,10 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
             << "  ahead of the bow (" << kUpstreamFrom << "-" << kUpstreamTo << " T): the water's level "
             << r.upstream.level / T << " T, its speed " << r.upstream.speed / layout_.U
             << " U: the body meets Fn_T = (U - u) / sqrt(g (T + level)) = " << r.effectiveFroude << "\n"
-            << "  the body's drag (mean over the window) " << r.meanDrag / dragScale << " rho g T^2\n"
+            << "  the body's drag (mean over the window) " << r.meanDrag / dragScale << " rho g T^2; "
+            << "the pressure within T under the flat bottom less hydrostatic "
+            << r.bottomPressureMean / pressureScale << " rho g T, its standard deviation over the samples "
+            << r.bottomPressureStd / pressureScale << " rho g T\n"
             << "  most fluid particles inside the body at a sample: " << r.maxFluidInBody
             << ", boundary particles lost: " << r.boundaryLost << "\n";
     if (!c.found)

@@ -3,6 +3,7 @@
 
 #include "cases/case.hpp"
 #include "cases/transom/bottom_contact.hpp"
+#include "cases/transom/bottom_pressure.hpp"
 #include "cases/transom/face_wetting.hpp"
 #include "cases/transom/free_surface.hpp"
 #include "cases/transom/transom.hpp"
@@ -34,7 +35,9 @@ FaceRule transomFaceRule(double xt, double T, const SurfaceRule& water);
 // it by the same rule (bottom_contact.hpp); a station is wetted when the gap is below kDryHeight T. Ahead
 // of the bow, the water's level and speed (upstream_state.hpp), from which the draft Froude number the
 // body meets. The body's drag: the x-force of the fluid on its particles (the symmetric pass's
-// reactions), every step, its mean since the previous sample in each row. Writes eta.csv (every sample:
+// reactions), every step, its mean since the previous sample in each row. The pressure of the water within
+// T under the flat bottom, less hydrostatic (bottom_pressure.hpp), at each sample: its mean over the
+// window and its standard deviation, the hull's unsteady pressure. Writes eta.csv (every sample:
 // what the window's statistics read, so that sph_transom_window can recompute them for another window),
 // eta_xt.dat (gnuplot nonuniform matrix), and at the end profile.csv and metrics.csv (with the layout's
 // speed, lambda0 and times that place a window).

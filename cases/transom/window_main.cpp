@@ -27,7 +27,9 @@ void printRow(std::ostream& out, double develop, double window, double start, do
         << ',' << w.meanWettedHeight / T << ',' << w.bottomWettedFraction << ',' << w.bottomMeanGap / T << ','
         << w.upstream.level / T << ',' << w.upstream.speed / run.U << ','
         << sph::cases::effectiveFroude(run.U, T, run.g, w.upstream) << ',' << c.slope1 << ',' << c.slope2
-        << ',' << w.meanDrag / (run.rho0 * run.g * T * T) << '\n';
+        << ',' << w.meanDrag / (run.rho0 * run.g * T * T) << ','
+        << w.bottomPressureMean / (run.rho0 * run.g * T) << ','
+        << w.bottomPressureStd / (run.rho0 * run.g * T) << '\n';
 }
 
 } // namespace
@@ -75,7 +77,8 @@ int main(int argc, char** argv) {
                  "lambda_first_half_over_lambda0,lambda_second_half_over_lambda0,max_rms_over_T,"
                  "xi_max_rms_over_T,dry_fraction,mean_wetted_height_over_T,bottom_wetted_fraction,"
                  "bottom_mean_gap_over_T,upstream_level_over_T,upstream_speed_over_U,effective_froude,"
-                 "slope1,slope2,drag_over_rho_g_T2\n";
+                 "slope1,slope2,drag_over_rho_g_T2,bottom_pressure_over_rho_g_T,"
+                 "bottom_pressure_std_over_rho_g_T\n";
         for (double develop : develops) {
             const double start = run.startAfter(develop);
             const double end = start + window * run.lambda0 / run.U;

@@ -34,6 +34,12 @@ WindowStatistics windowStatistics(const std::vector<double>& xi, const WindowSam
     w.upstream.level = meanOfMeasured(samples.upstreamLevel);
     w.upstream.speed = meanOfMeasured(samples.upstreamSpeed);
     w.meanDrag = meanOfMeasured(samples.drag);
+    w.bottomPressureMean = meanOfMeasured(samples.bottomPressure);
+    double squares = 0.0;
+    int measured = 0;
+    for (double p : samples.bottomPressure)
+        if (!std::isnan(p)) squares += (p - w.bottomPressureMean) * (p - w.bottomPressureMean), ++measured;
+    w.bottomPressureStd = measured > 0 ? std::sqrt(squares / measured) : std::nan("");
     return w;
 }
 

@@ -18,9 +18,10 @@ struct WindowSamples {
     std::vector<double> upstreamLevel;    // the water's level ahead of the bow [m] (NaN: not measured)
     std::vector<double> upstreamSpeed;    // the water's speed there, tank frame [m/s] (NaN likewise)
     std::vector<double> drag;             // the body's drag, mean since the previous sample [N/m]
+    std::vector<double> bottomPressure;   // under the flat bottom, less hydrostatic [Pa] (NaN: not measured)
 
     void add(const std::vector<double>& etaAtStations, double wetted, double gap, double wettedShare,
-             const UpstreamState& upstream, double dragSinceLast) {
+             const UpstreamState& upstream, double dragSinceLast, double pressureUnderBottom) {
         eta.push_back(etaAtStations);
         wettedHeight.push_back(wetted);
         bottomGap.push_back(gap);
@@ -28,6 +29,7 @@ struct WindowSamples {
         upstreamLevel.push_back(upstream.level);
         upstreamSpeed.push_back(upstream.speed);
         drag.push_back(dragSinceLast);
+        bottomPressure.push_back(pressureUnderBottom);
     }
     int size() const { return static_cast<int>(eta.size()); }
 };
@@ -46,6 +48,9 @@ struct WindowStatistics {
     double bottomWettedFraction = 0.0; // share of (station, sample) pairs wetted [-]
     UpstreamState upstream;            // means over the samples that measured it [m, m/s]
     double meanDrag = 0.0;             // the body's drag, mean over the window [N/m]
+    // The pressure under the flat bottom less hydrostatic (bottom_pressure.hpp): its mean over the samples
+    // that measured it and their standard deviation about it [Pa] (NaN: none measured it).
+    double bottomPressureMean = 0.0, bottomPressureStd = 0.0;
 };
 
 // xi: the stations' distances behind the transom [m]; dryHeight: the face is dry below it [m].
