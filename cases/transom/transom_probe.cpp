@@ -147,6 +147,8 @@ void TransomProbe::sample(const Simulation& sim) {
         std::min(bow + kUpstreamTo * layout_.T, layout_.tankLength - kUpstreamWallGap * layout_.T),
         p_.stationSpacing * layout_.T, stationRule_);
 
+    const double drag = dragTime_ > 0.0 ? dragImpulse_ / dragTime_ : std::nan("");
+    dragImpulse_ = dragTime_ = 0.0;
     std::vector<double> row{t,
                             xt,
                             wetted,
@@ -155,10 +157,8 @@ void TransomProbe::sample(const Simulation& sim) {
                             bottom.wettedFraction,
                             upstream.level,
                             upstream.speed,
-                            dragTime_ > 0.0 ? dragImpulse_ / dragTime_ : std::nan(""),
+                            drag,
                             underBottom};
-    const double drag = row[8];
-    dragImpulse_ = dragTime_ = 0.0;
     row.insert(row.end(), eta.begin(), eta.end());
     csv_->writeRow(row);
     matrix_ << t * layout_.U / layout_.T;
