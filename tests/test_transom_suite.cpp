@@ -23,11 +23,15 @@ TEST(Validation, TransomAtTwoParticlesPerDraft) {
               << " (2.5)\n";
 }
 
-// The ventilation regime's order (issue 19; tests/transom_validation.hpp) at the default T/dx = 3, the
-// coarsest resolution at which the face holds water of its own (at T/dx = 2 it is dry 95% of the window
-// at Fn_T = 1.75 and 86% at 3: no order): the regime map's runs at Fn_T = 1.5 and 2.25, about 6 minutes
-// on one thread (3 would take 20); each half of Fn_T = 2.25's window drier than either half of 1.5's
-// (the map of 2026-12-18: halves 0.50 and 0.64 against 0.97 and 0.81).
+// The ventilation regime's order (issue 19; tests/transom_validation.hpp) at the default T/dx = 3 (at
+// T/dx = 2 the face is dry 95% of the window at Fn_T = 1.75 and 86% at 3: no order): the regime map's
+// runs at Fn_T = 1.5 and 2.25, about 6 minutes on one thread (3 would take 20); each half of Fn_T =
+// 2.25's window drier than either half of 1.5's (the map of 2026-12-18: halves 0.50 and 0.64 against 0.97
+// and 0.81). Stated plainly: at T/dx = 3 the face holds no water of its own at any Froude number once the
+// wake has developed (Fn_T 0.7-1.25 dry 75-78%, cases/transom/README.md, "The wet transom needs the
+// resolution"); this order holds on the young wake of the short window and the stem bow's surge (the body
+// meets Fn_T 1.15 at 1.5), and fails with the ramp bow (1.5 dry 100%). A check that finds the wet transom
+// needs T/dx >= 6 (Fn_T 1.0 dry 3%, 1.5 84% there), which waits on the speed of issue 18.
 TEST(Validation, TransomRegimeOrderAtThreeParticlesPerDraft) {
     const sph::test::TransomRun wetter = sph::test::runRegimePoint(1.5, 3.0);
     const sph::test::TransomRun drier = sph::test::runRegimePoint(2.25, 3.0);
