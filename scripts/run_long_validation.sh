@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The long validation runs (label validation_long): the transom at Fn_T = 2 and 2.5 against the
-# physical bounds of VALIDATION.md section 3, and Fn_T = 3: about 35 minutes on 2 cores.
+# physical bounds of VALIDATION.md section 3, Fn_T = 3, the regime's order, and the wet transom at
+# T/dx = 6: about 45 minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh

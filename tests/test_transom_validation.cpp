@@ -1,6 +1,7 @@
 // Long validation of the transom stern against physical bounds (VALIDATION.md section 3), at the
 // default T/dx = 3 (label validation_long, not in the suite): Fn_T = 2 and 2.5 run side by side, one
-// thread each, about 26 minutes on 2 cores; Fn_T = 3; and the regime's order (Fn_T = 1.75 and 3).
+// thread each, about 26 minutes on 2 cores; Fn_T = 3; the regime's order (Fn_T = 1.75 and 3); and at
+// T/dx = 6 the wet transom at Fn_T = 1.0 and the order against 1.5 (about 10 minutes).
 #include "transom_validation.hpp"
 
 #include <thread>
@@ -70,4 +71,35 @@ TEST(TransomValidation, RegimeOrderFroude175And3) {
     const auto [wet, dry] = sideBySide([] { return sph::test::runRegimePoint(1.75, kResolution); },
                                        [] { return sph::test::runRegimePoint(3.0, kResolution); });
     sph::test::expectDrierBeyondTheWindowsError(wet, dry);
+}
+
+// The wet transom and the regime's order where the model can hold water on the face (issue 19;
+// cases/transom/README.md, "The wet transom needs the resolution"): at T/dx = 3 the face holds none at
+// any Froude number once the wake has developed; at T/dx = 6 it is wet at Fn_T = 1.0. The ramp bow (no
+// cavities), a ramp of 20 T/U, 4 lambda0 of travel before the window, water about 5 T deep; Fn_T = 1.0
+// (window 6 lambda0) and 1.5 (window 4 lambda0) side by side, one thread each, about 10 minutes
+// (2026-12-18: dry 0% (halves 0, 0) and 93.8% (98, 89), 551 s).
+// Bounds: the transom wet at Fn_T = 1.0 at least half the time (the LES of Peltonen et al. 2021 is wet
+// at 1.75, and steady dry-transom flow exists only above about 2.2, Vanden-Broeck 1980: a transom at 1.0
+// is wet), and drier at 1.5 than at 1.0 beyond the window's error (the regime's order, the same
+// sources).
+TEST(TransomValidation, WetTransomAndRegimeOrderAtSixParticlesPerDraft) {
+    const auto point = [](double froude, double depthOverLambda0, double windowLengths) {
+        TransomParams p;
+        p.froude = froude;
+        p.resolution = 6.0;
+        p.bow = Bow::Ramp;
+        p.rampTime = 20.0;
+        p.developLengths = 4.0;
+        p.windowLengths = windowLengths;
+        p.depthOverLambda0 = depthOverLambda0;
+        std::ostringstream name;
+        name << "transom_validation_wet_fn" << froude << "_res6";
+        return sph::test::runTransom(p, name.str(), 1);
+    };
+    const auto [wet, drier] =
+        sideBySide([&] { return point(1.0, 0.8, 6.0); }, [&] { return point(1.5, 1.0 / 3.0, 4.0); });
+    ASSERT_TRUE(wet.stopped.empty()) << wet.stopped;
+    EXPECT_LT(wet.results.dryFraction, 0.5);
+    sph::test::expectDrierBeyondTheWindowsError(wet, drier);
 }
