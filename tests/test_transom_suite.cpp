@@ -31,7 +31,8 @@ TEST(Validation, TransomAtTwoParticlesPerDraft) {
 // wake has developed (Fn_T 0.7-1.25 dry 75-78%, cases/transom/README.md, "The wet transom needs the
 // resolution"); this order holds on the young wake of the short window and the stem bow's surge (the body
 // meets Fn_T 1.15 at 1.5), and fails with the ramp bow (1.5 dry 100%). A check that finds the wet transom
-// needs T/dx >= 6 (Fn_T 1.0 dry 3%, 1.5 84% there), which waits on the speed of issue 18.
+// needs T/dx >= 6: the long validation's WetTransomAndRegimeOrderAtSixParticlesPerDraft (Fn_T 1.0 dry
+// 0%, 1.5 94%; about 10 minutes on 2 cores, beyond the suite's budget until issue 18's speed).
 TEST(Validation, TransomRegimeOrderAtThreeParticlesPerDraft) {
     const sph::test::TransomRun wetter = sph::test::runRegimePoint(1.5, 3.0);
     const sph::test::TransomRun drier = sph::test::runRegimePoint(2.25, 3.0);
