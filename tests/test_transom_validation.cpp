@@ -97,8 +97,8 @@ TEST(TransomValidation, WetTransomAndRegimeOrderAtSixParticlesPerDraft) {
         name << "transom_validation_wet_fn" << froude << "_res6";
         return sph::test::runTransom(p, name.str(), 1);
     };
-    const auto [wet, drier] =
-        sideBySide([&] { return point(1.0, 0.8, 6.0); }, [&] { return point(1.5, 1.0 / 3.0, 4.0); });
+    const auto [wet, drier] = sideBySide([&] { return point(1.0, 0.8, 6.0); },
+                                         [&] { return point(1.5, TransomParams{}.depthOverLambda0, 4.0); });
     ASSERT_TRUE(wet.stopped.empty()) << wet.stopped;
     EXPECT_LT(wet.results.dryFraction, 0.5);
     sph::test::expectDrierBeyondTheWindowsError(wet, drier);
