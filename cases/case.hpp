@@ -72,6 +72,8 @@ struct RunOverrides {
     std::optional<double> shifting;      // particle shifting coefficient A [-], 0 = off
     // what shifting does within the kernel support of the free surface
     std::optional<ShiftNearSurface> shiftingSurface;
+    // the symmetric pass's pair terms in float or double
+    std::optional<PairPrecision> pairPrecision;
     std::optional<double> shiftingMaxPressure; // only fluid below this pressure is shifted [Pa]
     std::optional<double> densityDiffusion;    // density diffusion coefficient delta [-], 0 = off
     std::optional<bool> tensionControl;        // the difference form of the pressure gradient in tension

@@ -12,14 +12,15 @@ namespace sph {
 // flag (one more field per neighbour: the scheme uses it only when the factor is not 1).
 // mu_ab comes precomputed with the pair (its sign is that of v_ab . r_ab).
 template <bool scaledAtWalls> struct MonaghanViscosity {
-    static Real pi(const RateInputs& in, const PairContext& q) {
-        const Real cbar = 0.5 * (in.ps.c[q.a] + in.ps.c[q.b]);
-        Real alpha = in.prm.alpha;
+    static constexpr unsigned reads = scaledAtWalls ? kSound | kWall : kSound;
+    template <class T> static T pi(const TermConstants<T>& k, const PairContext<T>& q) {
+        const T cbar = T(0.5) * (q.cA + q.cB);
+        T alpha = k.alpha;
         if constexpr (scaledAtWalls) { // both loaded first: no load under the condition, so it vectorises
-            const Real alphaWall = in.prm.alphaBoundary;
-            alpha = in.ps.wall[q.a] + in.ps.wall[q.b] != 0.0 ? alphaWall : alpha;
+            const T alphaWall = k.alphaBoundary;
+            alpha = q.wallA + q.wallB != T(0) ? alphaWall : alpha;
         }
-        return q.mu < 0.0 ? -alpha * cbar * q.mu * q.rhobarInv : 0.0;
+        return q.mu < T(0) ? -alpha * cbar * q.mu * q.rhobarInv : T(0);
     }
 };
 
@@ -28,7 +29,8 @@ using ArtificialViscosityScaledAtWalls = MonaghanViscosity<true>;
 
 // Inviscid momentum: Pi_ab = 0.
 struct NoViscosity {
-    static Real pi(const RateInputs&, const PairContext&) { return 0.0; }
+    static constexpr unsigned reads = 0;
+    template <class T> static T pi(const TermConstants<T>&, const PairContext<T>&) { return T(0); }
 };
 
 } // namespace sph

@@ -12,14 +12,15 @@ namespace sph {
 // fills. Between fluid particles only (Fourtakas et al.: a wall's density stays its own); the pair's volume
 // is m / rhobar_ab on both sides, so b gets the opposite with m_a and the pair carries no net mass.
 struct DensityDiffusion {
-    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& a,
-                           RateAccumulator& b) {
-        const Real fluidPair = (1.0 - in.ps.wall[q.a]) * (1.0 - in.ps.wall[q.b]); // 1 or 0
-        const Real psi =
-            in.ps.rho[q.a] - in.ps.rho[q.b] - (in.prm.hydrostatic.x() * q.rx + in.prm.hydrostatic.y() * q.ry);
-        const Real f = in.prm.diffusion * fluidPair * psi * (q.rx * q.gx + q.ry * q.gy) * q.rhobarInvOverR2;
-        a.drho += in.ps.m[q.b] * f;
-        b.drho -= in.ps.m[q.a] * f;
+    static constexpr unsigned reads = kWall | kMass | kDensityDifference;
+    template <class T>
+    static void accumulate(const TermConstants<T>& k, const PairContext<T>& q, RateSums<T>& a,
+                           RateSums<T>& b) {
+        const T fluidPair = (T(1) - q.wallA) * (T(1) - q.wallB); // 1 or 0
+        const T psi = q.rhoAB - (k.hydrostaticX * q.rx + k.hydrostaticY * q.ry);
+        const T f = k.diffusion * fluidPair * psi * (q.rx * q.gx + q.ry * q.gy) * q.rhobarInvOverR2;
+        a.drho += q.mB * f;
+        b.drho -= q.mA * f;
     }
 };
 

@@ -51,13 +51,13 @@ class CubicSplineKernel {
     }
 
     // The same for r > 0 given r and 1 / r, without a division (the rates pass gets 1 / r from the
-    // division it needs anyway); W = F = 0 for q >= 2.
-    void evaluate(Real r, Real invR, Real& W, Real& F) const {
-        const Real q = r * invH_;
-        const Real t = std::max(2.0 - q, 0.0);
-        const Real s = std::max(1.0 - q, 0.0);
-        W = alphaD_ * (0.25 * t * t * t - s * s * s);
-        F = alphaD_ * invH_ * (3.0 * s * s - 0.75 * t * t) * invR;
+    // division it needs anyway), in the pair loop's precision T; W = F = 0 for q >= 2.
+    template <class T> void evaluate(T r, T invR, T& W, T& F) const {
+        const T q = r * T(invH_);
+        const T t = std::max(T(2) - q, T(0));
+        const T s = std::max(T(1) - q, T(0));
+        W = T(alphaD_) * (T(0.25) * t * t * t - s * s * s);
+        F = T(alphaD_) * T(invH_) * (T(3) * s * s - T(0.75) * t * t) * invR;
     }
 
   private:

@@ -24,26 +24,27 @@ namespace sph {
 // the fluid in tension; a wall or body particle takes its fluid neighbour's form, so that its reaction
 // (the body's drag) stays equal and opposite.
 template <class Viscosity, bool wallsOnlyPush = false, bool tensionControl = false> struct Momentum {
-    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& a,
-                           RateAccumulator& b) {
-        const Real pi = Viscosity::pi(in, q);
-        Real pressure = in.ps.pOverRho2[q.a] + in.ps.pOverRho2[q.b];
+    static constexpr unsigned reads = Viscosity::reads | kMass | kPOverRho2 | (wallsOnlyPush ? kWall : 0u) |
+                                      (tensionControl ? kPressure | kBulk | kWall : 0u);
+    template <class T>
+    static void accumulate(const TermConstants<T>& k, const PairContext<T>& q, RateSums<T>& a,
+                           RateSums<T>& b) {
+        const T pi = Viscosity::pi(k, q);
+        T pressure = q.prA + q.prB;
         if constexpr (wallsOnlyPush) {
-            const Real wa = in.ps.wall[q.a], wb = in.ps.wall[q.b];
-            const Real againstWall = wa > wb ? wa : wb;
-            pressure -= againstWall * (pressure < 0.0 ? pressure : 0.0);
+            const T againstWall = q.wallA > q.wallB ? q.wallA : q.wallB;
+            pressure -= againstWall * (pressure < T(0) ? pressure : T(0));
         }
-        Real pressureA = pressure, pressureB = pressure;
+        T pressureA = pressure, pressureB = pressure;
         if constexpr (tensionControl) {
-            const Real pa = in.ps.p[q.a], pb = in.ps.p[q.b];
-            const Real difference = (pb - pa) * q.rhobarInv * q.rhobarInv;
-            const Real ownA = in.ps.bulk[q.a] * pa < 0.0 ? difference : pressure;
-            const Real ownB = in.ps.bulk[q.b] * pb < 0.0 ? -difference : pressure;
-            pressureA = in.ps.wall[q.a] != 0.0 ? ownB : ownA;
-            pressureB = in.ps.wall[q.b] != 0.0 ? ownA : ownB;
+            const T difference = (q.pB - q.pA) * q.rhobarInv * q.rhobarInv;
+            const T ownA = q.bulkA * q.pA < T(0) ? difference : pressure;
+            const T ownB = q.bulkB * q.pB < T(0) ? -difference : pressure;
+            pressureA = q.wallA != T(0) ? ownB : ownA;
+            pressureB = q.wallB != T(0) ? ownA : ownB;
         }
-        const Real fa = in.ps.m[q.b] * (pressureA + pi);
-        const Real fb = in.ps.m[q.a] * (pressureB + pi);
+        const T fa = q.mB * (pressureA + pi);
+        const T fb = q.mA * (pressureB + pi);
         a.dvx -= fa * q.gx;
         a.dvy -= fa * q.gy;
         b.dvx += fb * q.gx;

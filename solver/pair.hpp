@@ -19,37 +19,63 @@ struct RateParams {
     Vec hydrostatic = Vec::Zero(); // rho0 gravity / c0^2: the hydrostatic density gradient [kg/m^4]
 };
 
-// Read-only view of the particles for the terms.
-struct RateInputs {
-    const ParticleSet& ps;
-    const RateParams& prm;
+// The fields of the two particles a term may read besides r, v and rho, which every pair reads. Each term
+// names the ones it reads (`reads`): the double pass loads only those of its terms, the single one reads
+// b's packed record whole (solver/pair_block.hpp), and the pair gets 0 for a field no term reads.
+enum PairField : unsigned {
+    kMass = 1u,               // m
+    kSound = 2u,              // c
+    kWall = 4u,               // the wall flag
+    kPOverRho2 = 8u,          // P / rho^2
+    kPressure = 16u,          // P
+    kBulk = 32u,              // the bulk flag (tension control)
+    kDensityDifference = 64u, // rho_a - rho_b, formed in double
 };
 
-// Pair quantities precomputed once for all terms (PySPH style): a the destination, b the source.
-// Plain scalars, so that the rates pass's loop over neighbours vectorises. A padding lane of that loop
-// (b = a, moved outside the support) gets W = grad W = 0 and v_ab = mu_ab = 0, so every term adds
-// exactly zero there.
-struct PairContext {
-    int a;
-    int b;
-    Real rx, ry;          // r_ab = r_a - r_b [m]
-    Real vx, vy;          // v_ab = v_a - v_b [m/s]
-    Real r2;              // |r_ab|^2 [m^2]
-    Real W;               // W(|r_ab|, h) [1/m^2]
-    Real gx, gy;          // grad_a W_ab [1/m^3]
-    Real rhobarInv;       // 1 / rhobar_ab = 2 / (rho_a + rho_b) [m^3/kg]
-    Real mu;              // mu_ab = h v_ab . r_ab / (r_ab^2 + eta^2) [m/s]
-    Real rhobarInvOverR2; // 1 / (rhobar_ab (r_ab^2 + eta^2)) [m/kg]
+// The terms' constants in the pair loop's precision T.
+template <class T> struct TermConstants {
+    T alpha, alphaBoundary, repulsionD, repulsionR0sq, diffusion, hydrostaticX, hydrostaticY;
+
+    static TermConstants of(const RateParams& p) {
+        return {T(p.alpha),     T(p.alphaBoundary),   T(p.repulsionD),     T(p.repulsionR0sq),
+                T(p.diffusion), T(p.hydrostatic.x()), T(p.hydrostatic.y())};
+    }
 };
 
-// Rates of particle a, summed over its neighbours b.
-struct RateAccumulator {
-    Real drho = 0.0;                 // continuity [kg/m^3/s]
-    Real dvx = 0.0, dvy = 0.0;       // momentum, without gravity [m/s^2]
-    Real xsphX = 0.0, xsphY = 0.0;   // XSPH sum, without eps [m/s]
-    Real muMax = 0.0;                // max |mu_ab| [m/s]
-    Real gradCx = 0.0, gradCy = 0.0; // concentration gradient, for particle shifting [1/m]
-    Real divR = 0.0;                 // divergence of position, for particle shifting [-]
+// Pair quantities precomputed once for all terms (PySPH style), in the pair loop's precision T: a the
+// destination, b the source. Plain scalars, so that the loop over a block of pairs vectorises; the two
+// particles' fields come with the pair (those no term of the pass reads are left 0), so a term reads
+// nothing but the pair. A padding lane of that loop (moved outside the support) gets W = grad W = 0 and
+// v_ab = mu_ab = 0, so every term adds exactly zero there.
+template <class T> struct PairContext {
+    T rx, ry;          // r_ab = r_a - r_b [m], formed in double
+    T vx, vy;          // v_ab = v_a - v_b [m/s], formed in double
+    T r2;              // |r_ab|^2 [m^2]
+    T W;               // W(|r_ab|, h) [1/m^2]
+    T gx, gy;          // grad_a W_ab [1/m^3]
+    T rhobarInv;       // 1 / rhobar_ab = 2 / (rho_a + rho_b) [m^3/kg]
+    T mu;              // mu_ab = h v_ab . r_ab / (r_ab^2 + eta^2) [m/s]
+    T rhobarInvOverR2; // 1 / (rhobar_ab (r_ab^2 + eta^2)) [m/kg]
+    T rhoA, rhoB;      // densities [kg/m^3]
+    T mA, mB;          // masses [kg]
+    T cA, cB;          // sound speeds [m/s]
+    T wallA, wallB;    // 1 for a wall or body particle, 0 for fluid
+    T prA, prB;        // P / rho^2
+    T pA, pB;          // pressures [Pa]
+    T bulkA, bulkB;    // 1 for fluid away from its free surface
+    T rhoAB;           // rho_a - rho_b [kg/m^3], formed in double
 };
+
+// Rates of particle a, summed over its neighbours b, in precision T.
+template <class T> struct RateSums {
+    T drho = 0;               // continuity [kg/m^3/s]
+    T dvx = 0, dvy = 0;       // momentum, without gravity [m/s^2]
+    T xsphX = 0, xsphY = 0;   // XSPH sum, without eps [m/s]
+    T muMax = 0;              // max |mu_ab| [m/s]
+    T gradCx = 0, gradCy = 0; // concentration gradient, for particle shifting [1/m]
+    T divR = 0;               // divergence of position, for particle shifting [-]
+};
+
+using RateAccumulator = RateSums<Real>;
 
 } // namespace sph

@@ -29,11 +29,12 @@ bool freeSurfaceWithin(const ParticleSet& ps, const neighbors::CellGrid& grid, R
 // drawn into them).
 // For b, with grad_b W_ba = -grad_a W_ab: grad C_b gets -V_a grad_a W_ab, div r_b -V_a r_ab . grad_a W_ab.
 struct ShiftingSums {
-    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& a,
-                           RateAccumulator& b) {
-        const Real va = in.ps.m[q.a] / in.ps.rho[q.a];
-        const Real vb = in.ps.m[q.b] / in.ps.rho[q.b];
-        const Real rg = q.rx * q.gx + q.ry * q.gy;
+    static constexpr unsigned reads = kMass;
+    template <class T>
+    static void accumulate(const TermConstants<T>&, const PairContext<T>& q, RateSums<T>& a, RateSums<T>& b) {
+        const T va = q.mA / q.rhoA;
+        const T vb = q.mB / q.rhoB;
+        const T rg = q.rx * q.gx + q.ry * q.gy;
         a.gradCx += vb * q.gx;
         a.gradCy += vb * q.gy;
         a.divR -= vb * rg;

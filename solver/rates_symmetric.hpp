@@ -7,12 +7,12 @@
 namespace sph {
 
 // The pair's contributions to the kLanes neighbours b of one block, scattered after the block.
-template <bool withShifting> struct SourceSums {
-    Real drho[kLanes], dvx[kLanes], dvy[kLanes], xsphX[kLanes], xsphY[kLanes], muMax[kLanes];
-    Real gradCx[kLanes], gradCy[kLanes], divR[kLanes];
+template <class T, bool withShifting> struct SourceSums {
+    T drho[kLanes], dvx[kLanes], dvy[kLanes], xsphX[kLanes], xsphY[kLanes], muMax[kLanes];
+    T gradCx[kLanes], gradCy[kLanes], divR[kLanes];
 
     // Lane j's contribution (inside the vectorised loop).
-    void set(int j, const RateAccumulator& c) {
+    void set(int j, const RateSums<T>& c) {
         drho[j] = c.drho;
         dvx[j] = c.dvx;
         dvy[j] = c.dvy;
@@ -44,17 +44,18 @@ struct RateTargets {
     // Adds lane j of a block's contributions to particle b's rates (muMax the larger). Each component is
     // added on its own, straight from the block's arrays: no temporary record, whose narrow stores a wide
     // load would wait on.
-    template <bool withShifting> void add(int b, const SourceSums<withShifting>& s, int j) const {
-        drho[b] += s.drho[j];
-        dv[2 * b] += s.dvx[j];
-        dv[2 * b + 1] += s.dvy[j];
-        xsph[2 * b] += s.xsphX[j];
-        xsph[2 * b + 1] += s.xsphY[j];
-        muMax[b] = s.muMax[j] > muMax[b] ? s.muMax[j] : muMax[b];
+    template <class T, bool withShifting> void add(int b, const SourceSums<T, withShifting>& s, int j) const {
+        drho[b] += Real(s.drho[j]);
+        dv[2 * b] += Real(s.dvx[j]);
+        dv[2 * b + 1] += Real(s.dvy[j]);
+        xsph[2 * b] += Real(s.xsphX[j]);
+        xsph[2 * b + 1] += Real(s.xsphY[j]);
+        const Real mu = Real(s.muMax[j]);
+        muMax[b] = mu > muMax[b] ? mu : muMax[b];
         if constexpr (withShifting) {
-            gradC[2 * b] += s.gradCx[j];
-            gradC[2 * b + 1] += s.gradCy[j];
-            divR[b] += s.divR[j];
+            gradC[2 * b] += Real(s.gradCx[j]);
+            gradC[2 * b + 1] += Real(s.gradCy[j]);
+            divR[b] += Real(s.divR[j]);
         }
     }
 
@@ -74,37 +75,34 @@ struct RateTargets {
     }
 };
 
-// Particle a's pairs with its neighbours b > a of the half list, kLanes at a time: the terms give both
-// sides of each pair in one evaluation; a's side goes to its lane sums, b's is added to b's rates right
-// after the block (the lanes of one block hold distinct b, so the additions are independent).
-template <class Kernel, class Terms>
-void visitPairsOf(const RateInputs& in, const RateTargets& out, const PairSources& src, const Kernel& kernel,
-                  const neighbors::HalfNeighborList& list, int a) {
+// Particle a's pairs with its neighbours b > a of the half list, kLanes at a time, in precision T: the
+// terms give both sides of each pair in one evaluation; a's side goes to its lane sums, b's is added to
+// b's rates right after the block (the lanes of one block hold distinct b, so the additions are
+// independent).
+template <class T, class Kernel, class Terms>
+void visitPairsOf(const PairSources<T>& src, const TermConstants<T>& k, const RateTargets& out,
+                  const Kernel& kernel, const neighbors::HalfNeighborList& list, int a) {
     constexpr bool withShifting = Terms::template contains<ShiftingSums>;
     const int count = list.count(a);
     if (count == 0) return;
     const int* const nb = list.begin(a);
-    const Destination d{a, src.r[2 * a], src.r[2 * a + 1], src.v[2 * a], src.v[2 * a + 1], src.rho[a]};
+    const auto d = Destination<T>::of(src, a);
     const Real outside2 = 16.0 * src.support2;
-    LaneSums<withShifting> sums;
-    SourceSums<withShifting> block;
-    int idx[kLanes];
-    Real pad[kLanes];
+    LaneSums<T, withShifting> sums;
+    SourceSums<T, withShifting> block;
+    BlockLanes<T, Terms::reads> lanes;
     for (int first = 0; first < count; first += kLanes) {
         const int n = count - first < kLanes ? count - first : kLanes;
-        for (int j = 0; j < kLanes; ++j) {
-            idx[j] = j < n ? nb[first + j] : a;
-            pad[j] = j < n ? 0.0 : outside2;
-        }
+        lanes.load(src, d, nb + first, n, outside2);
 #pragma omp simd
         for (int j = 0; j < kLanes; ++j) {
-            const PairContext q = pairOf(src, kernel, d, idx[j], pad[j]);
-            RateAccumulator ca, cb;
-            Terms::accumulate(in, q, ca, cb);
+            const PairContext<T> q = pairOf(src, kernel, d, lanes, j);
+            RateSums<T> ca, cb;
+            Terms::accumulate(k, q, ca, cb);
             sums.add(j, ca);
             block.set(j, cb);
         }
-        for (int j = 0; j < n; ++j) out.add<withShifting>(idx[j], block, j);
+        for (int j = 0; j < n; ++j) out.add(nb[first + j], block, j);
     }
     out.add<withShifting>(a, sums.total());
 }
@@ -117,9 +115,9 @@ void visitPairsOf(const RateInputs& in, const RateTargets& out, const PairSource
 // at any number of threads. Every pair takes the fluid's terms on both sides; a wall or body particle
 // keeps its density rate, only when BoundaryTerms has continuity, and in dvdt the reaction of its pairs
 // (the gather pass leaves it zero).
-template <class Kernel, class FluidTerms, class BoundaryTerms>
+template <class T, class Kernel, class FluidTerms, class BoundaryTerms>
 void computeRatesSymmetric(ParticleSet& ps, const neighbors::HalfNeighborList& list, const Kernel& kernel,
-                           const RateParams& prm) {
+                           const RateParams& prm, std::vector<PairRecord<T>>& records) {
     static_assert(FluidTerms::template contains<Continuity>, "the fluid's terms include continuity");
     static_assert(BoundaryTerms::empty || std::is_same_v<BoundaryTerms, TermList<Continuity>>,
                   "boundary particles take continuity or nothing, both contained in the fluid's terms");
@@ -137,15 +135,15 @@ void computeRatesSymmetric(ParticleSet& ps, const neighbors::HalfNeighborList& l
             ps.divR[a] = 0.0;
         }
     }
-    const RateInputs in{ps, prm};
-    const PairSources src = PairSources::of(ps, prm, kernel);
+    const auto src = PairSources<T>::of(ps, records, prm, kernel);
+    const auto constants = TermConstants<T>::of(prm);
     const RateTargets out = RateTargets::of(ps);
     const int bands = list.numBands();
     for (int colour = 0; colour < 2; ++colour) {
 #pragma omp parallel for schedule(dynamic, 1)
         for (int k = colour; k < bands; k += 2)
             for (int a = list.bandBegin(k); a < list.bandEnd(k); ++a)
-                visitPairsOf<Kernel, FluidTerms>(in, out, src, kernel, list, a);
+                visitPairsOf<T, Kernel, FluidTerms>(src, constants, out, kernel, list, a);
     }
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a) {

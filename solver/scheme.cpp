@@ -21,8 +21,8 @@ RatesFunction selectRatesFunction(const SolverSettings& s) {
                           : s.xsphAgainstWalls ? XsphMode::WithWalls
                                                : XsphMode::FluidOnly;
     const FluidOptions fluid{
-        xsph,      s.wallRepulsion != 0.0, s.shifting != 0.0, s.densityDiffusion != 0.0, s.tensionControl,
-        s.pairLoop};
+        xsph,       s.wallRepulsion != 0.0, s.shifting != 0.0, s.densityDiffusion != 0.0, s.tensionControl,
+        s.pairLoop, s.pairPrecision};
     const bool dynamic = hasContinuity(s.boundary);
     const WallCoupling coupling =
         dynamic ? (s.boundaryDensityFloor ? WallCoupling::DynamicFloored : WallCoupling::Dynamic)
@@ -73,6 +73,15 @@ std::map<std::string, ShiftNearSurface> shiftNearSurfaceByName() {
     for (ShiftNearSurface s : {ShiftNearSurface::Dropped, ShiftNearSurface::Tangential})
         names[toString(s)] = s;
     return names;
+}
+
+std::string toString(PairPrecision p) {
+    return p == PairPrecision::Double ? "double" : "single";
+}
+
+std::map<std::string, PairPrecision> pairPrecisionByName() {
+    return {{toString(PairPrecision::Single), PairPrecision::Single},
+            {toString(PairPrecision::Double), PairPrecision::Double}};
 }
 
 std::map<std::string, bool> onOffByName() {

@@ -44,18 +44,27 @@ struct FluidOptions {
     bool diffusion;
     bool tensionControl;
     PairLoop pairLoop;
+    PairPrecision pairPrecision;
 };
 
 template <class FluidTerms, class BoundaryTerms>
 void gather(ParticleSet& ps, const NeighborSearch& nbrs, const CubicSplineKernel& kernel,
-            const RateParams& prm) {
-    computeRates<CubicSplineKernel, FluidTerms, BoundaryTerms>(ps, nbrs.grid, kernel, prm);
+            const RateParams& prm, RatesScratch& scratch) {
+    computeRates<CubicSplineKernel, FluidTerms, BoundaryTerms>(ps, nbrs.grid, kernel, prm, scratch.double_);
 }
 
 template <class FluidTerms, class BoundaryTerms>
-void symmetric(ParticleSet& ps, const NeighborSearch& nbrs, const CubicSplineKernel& kernel,
-               const RateParams& prm) {
-    computeRatesSymmetric<CubicSplineKernel, FluidTerms, BoundaryTerms>(ps, nbrs.half, kernel, prm);
+void symmetricSingle(ParticleSet& ps, const NeighborSearch& nbrs, const CubicSplineKernel& kernel,
+                     const RateParams& prm, RatesScratch& scratch) {
+    computeRatesSymmetric<float, CubicSplineKernel, FluidTerms, BoundaryTerms>(ps, nbrs.half, kernel, prm,
+                                                                               scratch.single);
+}
+
+template <class FluidTerms, class BoundaryTerms>
+void symmetricDouble(ParticleSet& ps, const NeighborSearch& nbrs, const CubicSplineKernel& kernel,
+                     const RateParams& prm, RatesScratch& scratch) {
+    computeRatesSymmetric<double, CubicSplineKernel, FluidTerms, BoundaryTerms>(ps, nbrs.half, kernel, prm,
+                                                                                scratch.double_);
 }
 
 // Boundary particles: continuity with the dynamic boundary; nothing with the extrapolated wall pressure,
@@ -63,7 +72,7 @@ void symmetric(ParticleSet& ps, const NeighborSearch& nbrs, const CubicSplineKer
 // the signal speed, the wall repulsion if on, the shifting sums if on, and the density diffusion if on.
 template <class Viscosity, bool tensionControl, XsphMode xsph, bool withRepulsion, bool withShifting,
           bool withDiffusion, WallCoupling coupling>
-RatesFunction ratesFor(PairLoop pairLoop) {
+RatesFunction ratesFor(PairLoop pairLoop, PairPrecision precision) {
     constexpr bool dynamicBoundary =
         coupling == WallCoupling::DynamicFloored || coupling == WallCoupling::Dynamic;
     using BoundaryTerms = std::conditional_t<dynamicBoundary, TermList<Continuity>, TermList<>>;
@@ -78,34 +87,37 @@ RatesFunction ratesFor(PairLoop pairLoop) {
     using FluidTerms =
         std::conditional_t<withDiffusion, typename WithShifting::template With<DensityDiffusion>,
                            WithShifting>;
-    return pairLoop == PairLoop::Symmetric ? &symmetric<FluidTerms, BoundaryTerms>
-                                           : &gather<FluidTerms, BoundaryTerms>;
+    if (pairLoop == PairLoop::Gather) return &gather<FluidTerms, BoundaryTerms>;
+    return precision == PairPrecision::Single ? &symmetricSingle<FluidTerms, BoundaryTerms>
+                                              : &symmetricDouble<FluidTerms, BoundaryTerms>;
 }
 
 template <class Viscosity, bool tc, XsphMode xsph, bool withRepulsion, bool withShifting, bool withDiffusion>
-RatesFunction ratesFor(WallCoupling coupling, PairLoop pairLoop) {
+RatesFunction ratesFor(WallCoupling coupling, PairLoop pairLoop, PairPrecision precision) {
     switch (coupling) {
     case WallCoupling::DynamicFloored:
         return ratesFor<Viscosity, tc, xsph, withRepulsion, withShifting, withDiffusion,
-                        WallCoupling::DynamicFloored>(pairLoop);
+                        WallCoupling::DynamicFloored>(pairLoop, precision);
     case WallCoupling::Dynamic:
         return ratesFor<Viscosity, tc, xsph, withRepulsion, withShifting, withDiffusion,
-                        WallCoupling::Dynamic>(pairLoop);
+                        WallCoupling::Dynamic>(pairLoop, precision);
     case WallCoupling::ExtrapolatedFloored:
         return ratesFor<Viscosity, tc, xsph, withRepulsion, withShifting, withDiffusion,
-                        WallCoupling::ExtrapolatedFloored>(pairLoop);
+                        WallCoupling::ExtrapolatedFloored>(pairLoop, precision);
     case WallCoupling::Extrapolated:
         break;
     }
     return ratesFor<Viscosity, tc, xsph, withRepulsion, withShifting, withDiffusion,
-                    WallCoupling::Extrapolated>(pairLoop);
+                    WallCoupling::Extrapolated>(pairLoop, precision);
 }
 
 template <class Viscosity, bool tc, XsphMode xsph, bool withRepulsion, bool withShifting>
 RatesFunction ratesFor(const FluidOptions& f, WallCoupling coupling) {
     return f.diffusion
-               ? ratesFor<Viscosity, tc, xsph, withRepulsion, withShifting, true>(coupling, f.pairLoop)
-               : ratesFor<Viscosity, tc, xsph, withRepulsion, withShifting, false>(coupling, f.pairLoop);
+               ? ratesFor<Viscosity, tc, xsph, withRepulsion, withShifting, true>(coupling, f.pairLoop,
+                                                                                  f.pairPrecision)
+               : ratesFor<Viscosity, tc, xsph, withRepulsion, withShifting, false>(coupling, f.pairLoop,
+                                                                                   f.pairPrecision);
 }
 
 template <class Viscosity, bool tc, XsphMode xsph, bool withRepulsion>

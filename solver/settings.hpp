@@ -35,6 +35,11 @@ inline bool hasContinuity(BoundaryModel b) {
 // benchmark's A/B). Both give the same rates up to the order of the sums.
 enum class PairLoop { Symmetric, Gather };
 
+// The symmetric pass's precision for a pair's quantities and terms: single (float: twice the vector lanes;
+// r_ab, v_ab and rho_a - rho_b formed in double, then rounded; every particle's sums and the integration
+// in double) or double.
+enum class PairPrecision { Single, Double };
+
 // What particle shifting does within the kernel support of the free surface (solver/particle_shifting.hpp).
 enum class ShiftNearSurface {
     Dropped,    // no shift there (Lind et al. 2012)
@@ -79,6 +84,7 @@ struct SolverSettings {
     bool tensionControl = false;
     neighbors::Box domain{Vec::Zero(), Vec::Ones()}; // box of the neighbour grid [m]
     PairLoop pairLoop = PairLoop::Symmetric;
+    PairPrecision pairPrecision = PairPrecision::Double;
     // The particles whose neighbours' force each rates pass sums (Simulation::forceOn: a body's drag,
     // from the symmetric pass's reactions); none: nothing summed.
     std::optional<ParticleType> measureForceOn;
@@ -93,6 +99,9 @@ std::map<std::string, BoundaryModel> boundaryModelsByName();
 std::string toString(ShiftNearSurface s);
 // Every treatment of the shift near the surface by its toString name, for the command lines.
 std::map<std::string, ShiftNearSurface> shiftNearSurfaceByName();
+std::string toString(PairPrecision p);
+// Every pair precision by its toString name, for the command lines.
+std::map<std::string, PairPrecision> pairPrecisionByName();
 // The switches' names on the command lines: on, off.
 std::map<std::string, bool> onOffByName();
 

@@ -91,7 +91,7 @@ void Simulation::evaluateRates(Real t) {
         markBulk(ps_, grid_, kernel_);
     }
     const PhaseTimer timer(profile_.rates);
-    rates_(ps_, NeighborSearch{grid_, halfList_}, kernel_, params_);
+    rates_(ps_, NeighborSearch{grid_, halfList_}, kernel_, params_, ratesScratch_);
     if (settings_.measureForceOn) {
         force_ = Vec::Zero();
         for (int a = 0; a < ps_.size(); ++a) // in index order: the same sum at any thread count

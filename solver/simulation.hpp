@@ -79,6 +79,7 @@ class Simulation {
     std::optional<OpenChannel> channel_;
     CubicSplineKernel kernel_;
     RatesFunction rates_;
+    RatesScratch ratesScratch_;
     RateParams params_;
     neighbors::CellGrid grid_;
     neighbors::HalfNeighborList halfList_; // each pair once, built with the grid (symmetric pass only)

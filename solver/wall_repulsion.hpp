@@ -12,17 +12,18 @@ namespace sph {
 // surface particles a fluid particle comes within dx/2 < r0 of both, so it must climb the force's barrier.
 // The pair's force acts on its fluid particle only: on a when b is a wall, on b (along r_ba) when a is.
 struct WallRepulsion {
-    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& a,
-                           RateAccumulator& b) {
-        const Real r0sq = in.prm.repulsionR0sq;
-        const Real invR2 = 1.0 / (q.r2 > 0.0625 * r0sq ? q.r2 : 0.0625 * r0sq); // one division per pair
-        const Real s = r0sq * invR2;                                            // (r0/r)^2
-        const Real s2 = s * s;
-        const Real inRange = q.r2 < r0sq ? 1.0 : 0.0; // no load under the condition: the loop vectorises
-        const Real wa = in.ps.wall[q.a], wb = in.ps.wall[q.b];
-        const Real f = inRange * in.prm.repulsionD * (s2 * s2 * s2 - s2) * invR2;
-        const Real fa = wb * (1.0 - wa) * f;
-        const Real fb = wa * (1.0 - wb) * f;
+    static constexpr unsigned reads = kWall;
+    template <class T>
+    static void accumulate(const TermConstants<T>& k, const PairContext<T>& q, RateSums<T>& a,
+                           RateSums<T>& b) {
+        const T r0sq = k.repulsionR0sq;
+        const T invR2 = T(1) / (q.r2 > T(0.0625) * r0sq ? q.r2 : T(0.0625) * r0sq); // one division per pair
+        const T s = r0sq * invR2;                                                   // (r0/r)^2
+        const T s2 = s * s;
+        const T inRange = q.r2 < r0sq ? T(1) : T(0);
+        const T f = inRange * k.repulsionD * (s2 * s2 * s2 - s2) * invR2;
+        const T fa = q.wallB * (T(1) - q.wallA) * f;
+        const T fb = q.wallA * (T(1) - q.wallB) * f;
         a.dvx += fa * q.rx;
         a.dvy += fa * q.ry;
         b.dvx -= fb * q.rx;

@@ -11,12 +11,13 @@ namespace sph {
 // particles take part in the mean; without, a pair with one counts zero (the fluid's mean over fluid
 // neighbours only), at the price of reading the wall flags.
 template <bool withWalls = true> struct XsphMean {
-    static void accumulate(const RateInputs& in, const PairContext& q, RateAccumulator& a,
-                           RateAccumulator& b) {
-        Real f = q.rhobarInv * q.W;
-        if constexpr (!withWalls) f *= (1.0 - in.ps.wall[q.a]) * (1.0 - in.ps.wall[q.b]); // 1 or 0
-        const Real fa = in.ps.m[q.b] * f;
-        const Real fb = in.ps.m[q.a] * f;
+    static constexpr unsigned reads = withWalls ? kMass : kMass | kWall;
+    template <class T>
+    static void accumulate(const TermConstants<T>&, const PairContext<T>& q, RateSums<T>& a, RateSums<T>& b) {
+        T f = q.rhobarInv * q.W;
+        if constexpr (!withWalls) f *= (T(1) - q.wallA) * (T(1) - q.wallB); // 1 or 0
+        const T fa = q.mB * f;
+        const T fb = q.mA * f;
         a.xsphX -= fa * q.vx;
         a.xsphY -= fa * q.vy;
         b.xsphX += fb * q.vx;

@@ -30,7 +30,13 @@ template <class F> double relativeDifference(int n, F&& pair) {
     return scale > 0.0 ? diff / scale : diff;
 }
 
-void expectSymmetricEqualsGather(cases::RunOverrides o) {
+// The symmetric pass at `precision` against the gather pass (double). In double only the order of the sums
+// differs: round-off, about 1e-16 per term (tolerance 1e-12). In single precision each pair's quantities
+// and terms round to float (2^-24 = 6e-8 per operation, some 30 operations per pair, about 20 neighbours,
+// and the pressure terms' cancellation in the sum): tolerance 1e-5 of the field's largest value (2026-12-18:
+// 2e-8 to 2e-6 measured); the action-reaction balance, a's lane sums rounded in float and b's reactions
+// added in double, to 1e-6 of the forces' sum of magnitudes (1e-8 to 3e-8 measured).
+void expectSymmetricEqualsGather(cases::RunOverrides o, PairPrecision precision) {
     o.resolution = 14;
     const cases::CaseSetup setup = cases::findCase("dam_break")->make(o);
     const ParticleSet state = disorderedState(setup);
@@ -38,6 +44,7 @@ void expectSymmetricEqualsGather(cases::RunOverrides o) {
     gatherSettings.pairLoop = PairLoop::Gather;
     SolverSettings symmetricSettings = setup.settings;
     symmetricSettings.pairLoop = PairLoop::Symmetric;
+    symmetricSettings.pairPrecision = precision;
     Simulation gather(state, gatherSettings, setup.motion);
     Simulation symmetric(state, symmetricSettings, setup.motion);
     gather.evaluateRates(0.1);
@@ -46,8 +53,9 @@ void expectSymmetricEqualsGather(cases::RunOverrides o) {
     const ParticleSet& s = symmetric.particles();
     ASSERT_EQ(g.id, s.id);
     const int n = g.size();
-    // Only the order of the sums differs: round-off, about 1e-16 per term (tolerance: 1e-12).
-    const double tol = 1e-12;
+    const bool single = precision == PairPrecision::Single;
+    const double tol = single ? 1e-5 : 1e-12;
+    const double balanceTol = single ? 1e-6 : 1e-12;
     EXPECT_LT(relativeDifference(n, [&](int a) { return std::pair(g.drhodt[a], s.drhodt[a]); }), tol);
     // The fluid's accelerations (a wall's dvdt is the symmetric pass's reaction, zero in the gather pass).
     auto fluidOnly = [&](const Vec& v, int a) { return g.isFluid(a) ? v : Vec::Zero(); };
@@ -66,7 +74,7 @@ void expectSymmetricEqualsGather(cases::RunOverrides o) {
         scale += f.cwiseAbs();
     }
     if (!o.tensionControl.value_or(false)) {
-        EXPECT_LT(total.norm(), 1e-12 * scale.norm());
+        EXPECT_LT(total.norm(), balanceTol * scale.norm());
     } else {
         int controlled = 0; // the difference form is in use: fluid in tension away from the surface
         for (int a = 0; a < n; ++a) controlled += s.bulk[a] == 1.0 && s.p[a] < 0.0 ? 1 : 0;
@@ -84,6 +92,13 @@ void expectSymmetricEqualsGather(cases::RunOverrides o) {
     double maxAcc = 0.0;
     for (int a = 0; a < n; ++a) maxAcc = std::max(maxAcc, (g.dvdt[a] - gatherSettings.gravity).norm());
     EXPECT_GT(maxAcc, 1.0);
+}
+
+void expectSymmetricEqualsGather(const cases::RunOverrides& o) {
+    for (PairPrecision precision : {PairPrecision::Double, PairPrecision::Single}) {
+        SCOPED_TRACE(toString(precision));
+        expectSymmetricEqualsGather(o, precision);
+    }
 }
 
 } // namespace

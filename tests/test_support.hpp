@@ -14,6 +14,9 @@ inline SolverSettings freeSettings(Real dx) {
     s.gravity = Vec::Zero();
     s.domain = {Vec(-1.0, -1.0), Vec(1.0, 1.0)};
     s.eos.c0 = 20.0;
+    // The terms' formulae are checked in double, to round-off; the single-precision pair loop against the
+    // double one in test_rates_symmetric.cpp.
+    s.pairPrecision = PairPrecision::Double;
     return s;
 }
 

@@ -80,3 +80,15 @@ TEST(Threads, DensityDiffusionGivesBitwiseIdenticalParticles) {
     o.densityDiffusion = 0.1;
     expectBitwiseIdentical(o);
 }
+
+// The pair terms in single precision, with the transom's walls and shift (the packed records, float lane
+// sums).
+TEST(Threads, SinglePrecisionPairTermsGiveBitwiseIdenticalParticles) {
+    cases::RunOverrides o;
+    o.pairPrecision = PairPrecision::Single;
+    o.boundary = BoundaryModel::PressureExtrapolation;
+    o.boundaryFloor = false;
+    o.wallRepulsion = 1.0;
+    o.shifting = 0.08;
+    expectBitwiseIdentical(o);
+}

@@ -177,6 +177,13 @@ int main(int argc, char** argv) {
                    "mean is over fluid neighbours only, so the fluid is not carried with the walls "
                    "(consistent with free-slip walls); default: on")
         ->transform(sph::cases::choiceOf(onOff));
+    app.add_option("--pair-precision", o.pairPrecision,
+                   "Precision of a neighbour pair's quantities and terms: double, or single (float: about "
+                   "1.1 times the step rate; r_ab, v_ab and rho_a - rho_b formed in double, then rounded; "
+                   "each particle's sums, the time step and the integration in double; not yet the "
+                   "default: the suite's transom checks at T/dx = 2 and 3 read other values, "
+                   "scripts/benchmark/README.md); default double")
+        ->transform(sph::cases::choiceOf(sph::pairPrecisionByName()));
     app.add_option("--density-band", o.densityBand,
                    "Health monitor: stop when a fluid density leaves rho0 (1 +- band) [-]; default 0.3");
     app.add_option("--filter-interval", o.filterInterval,

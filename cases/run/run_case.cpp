@@ -115,6 +115,7 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "wall-repulsion = " << num(s.wallRepulsion) << "\n";
     out << "shifting = " << num(s.shifting) << "\n";
     out << "shifting-surface = \"" << toString(s.shiftNearSurface) << "\"\n";
+    out << "pair-precision = \"" << toString(s.pairPrecision) << "\"\n";
     if (std::isfinite(s.shiftingMaxPressure)) // infinity, the default, is left out
         out << "shifting-max-pressure = " << num(s.shiftingMaxPressure) << "\n";
     out << "density-diffusion = " << num(s.densityDiffusion) << "\n";

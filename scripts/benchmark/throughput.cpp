@@ -75,7 +75,7 @@ cases::CaseSetup setupWithParticles(const cases::CaseInfo& info, double target, 
 }
 
 // The CSV's case: the case's name, /gather for the gather pass, then each wall option given
-// (transom_fn2.5/dynamic/floor-on/D=0).
+// (transom_fn2.5/dynamic/floor-on/D=0), then /single for the pair terms in single precision.
 std::string rowLabel(const std::string& caseName, const cases::RunOverrides& walls, PairLoop pairLoop) {
     std::string label = caseName;
     if (pairLoop == PairLoop::Gather) label += "/gather";
@@ -98,9 +98,10 @@ template <class F> double medianSeconds(int repeats, F&& f) {
 
 // One physics term alone over the current state, as its own gather pass (the boundary does nothing).
 template <class Term> double termSeconds(Simulation& sim, const RateParams& prm, int repeats) {
+    std::vector<PairRecord<Real>> records;
     return medianSeconds(repeats, [&] {
         computeRates<CubicSplineKernel, TermList<Term>, TermList<>>(sim.particles(), sim.grid(), sim.kernel(),
-                                                                    prm);
+                                                                    prm, records);
     });
 }
 
@@ -143,6 +144,11 @@ int main(int argc, char** argv) {
            "Rates pass: symmetric (each pair once, the solver's) or gather (each particle over all its "
            "neighbours, for an A/B) [default symmetric]; the CSV's case gets /gather")
         ->transform(CLI::CheckedTransformer(pairLoops, CLI::ignore_case));
+    PairPrecision precision = PairPrecision::Double;
+    app.add_option("--pair-precision", precision,
+                   "The symmetric pass's pair terms in double or single precision [default double, the "
+                   "solver's]; the CSV's case gets /single")
+        ->transform(CLI::CheckedTransformer(pairPrecisionByName(), CLI::ignore_case));
     CLI11_PARSE(app, argc, argv);
 
     try {
@@ -150,7 +156,9 @@ int main(int argc, char** argv) {
         const cases::CaseInfo* info = cases::findCase(caseName);
         cases::CaseSetup setup = setupWithParticles(*info, particles, walls);
         setup.settings.pairLoop = pairLoop;
-        const std::string label = rowLabel(caseName, walls, pairLoop);
+        setup.settings.pairPrecision = precision;
+        std::string label = rowLabel(caseName, walls, pairLoop);
+        if (pairLoop == PairLoop::Symmetric && precision == PairPrecision::Single) label += "/single";
         const int threads = omp_get_max_threads();
         const int n = setup.particles.size();
         const std::vector<io::OutputField> fields = setup.outputFields;
