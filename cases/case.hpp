@@ -84,6 +84,7 @@ struct RunOverrides {
     std::optional<double> window;              // transom: travel during the averaging window [lambda0]
     std::optional<double> develop;             // transom: travel after the ramp before the window [lambda0]
     std::optional<double> depth;               // transom: water depth [lambda0]
+    std::optional<double> startGap;            // transom, towed: transom to back wall at t = 0 [lambda0]
     std::optional<Tank> tank;                  // transom: towed tank or open channel
     std::optional<Bow> bow;                    // transom: the bow's shape
 };

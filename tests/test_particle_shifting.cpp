@@ -207,7 +207,9 @@ TEST(Shifting, MovesOnlyTheParticlesBelowThePressureLimit) {
         const bool moved = limited.after.r[a] != limited.before.r[a];
         (limited.before.p[a] < 0.0 ? movedBelow : movedAbove) += moved ? 1 : 0;
         movedWithout += all.after.r[a] != all.before.r[a] && limited.before.p[a] >= 0.0 ? 1 : 0;
-        if (moved) EXPECT_EQ(limited.after.r[a], all.after.r[a]) << "the same shift where it applies";
+        if (moved) {
+            EXPECT_EQ(limited.after.r[a], all.after.r[a]) << "the same shift where it applies";
+        }
     }
     EXPECT_GT(movedBelow, 10);
     EXPECT_EQ(movedAbove, 0);

@@ -1,17 +1,18 @@
 // The transom stern against physical bounds (VALIDATION.md section 3) at the resolution the suite
 // affords, T/dx = 2, in the default layout (3 lambda0 of developed wake, the default windows): Fn_T = 2
-// and then 2.5 on one thread, about 7 minutes; and the regime's order at T/dx = 3. The same checks at
-// the default T/dx = 3 are the long validation (tests/test_transom_validation.cpp).
+// and then 2.5 on one thread, about 7 minutes; and a wet transom against a dry one at T/dx = 4.5. The
+// same checks at the default T/dx = 3 are the long validation (tests/test_transom_validation.cpp).
 #include "transom_validation.hpp"
 
 // The bounds of tests/transom_validation.hpp at both Froude numbers. The Froude number the body meets is
-// in the runs' summary (1.70 and 2.23 by the probe: the closed tank's surge); the long validation checks
-// it. The transom's order (drier at Fn_T = 2.5 than at 2) is not checked here: at T/dx = 2 the face holds
-// no water of its own at either (dry 90.1% and 87.3% of the window by the face rule of 2026-12-18,
-// which reads the water within T/2 of the face; the rule's strip of 3 dx before it read the water
-// rising 0.5-1.5 T behind the face as the face's: 4.0% and 5.1%), so T/dx = 2 cannot tell them apart;
-// the regime's order is checked at T/dx = 3 below, and 2.5 against 2 in the long validation (94.3%
-// against 90.1%).
+// in the runs' summary (1.86 and 2.28 by the probe with the ramp bow: the closed tank's surge); the long
+// validation checks it. The transom's order (drier at Fn_T = 2.5 than at 2) is not checked here: at
+// T/dx = 2 the face holds no water of its own at either (dry 91.4% and 93.6% of the window with the
+// ramp bow; 90.1% and 87.3% with the stem, the other way round), so T/dx = 2 cannot tell them apart;
+// the first crest with the ramp: a1/T 0.79-0.85 at Fn_T = 2 over three realisations (c0 x 1, 1 +- 1e-7),
+// where the stem's 0.35-0.53 fell below the bound in four of five (tests/README.md);
+// the regime's order is checked at T/dx = 4.5 below, and 2.5 against 2 in the long validation (94.3%
+// against 90.1% with the stem bow; not yet run with the ramp).
 TEST(Validation, TransomAtTwoParticlesPerDraft) {
     const sph::test::TransomRun fn2 = sph::test::runTransom(2.0, 2.0);
     const sph::test::TransomRun fn25 = sph::test::runTransom(2.5, 2.0);
@@ -23,18 +24,24 @@ TEST(Validation, TransomAtTwoParticlesPerDraft) {
               << " (2.5)\n";
 }
 
-// The ventilation regime's order (issue 19; tests/transom_validation.hpp) at the default T/dx = 3 (at
-// T/dx = 2 the face is dry 95% of the window at Fn_T = 1.75 and 86% at 3: no order): the regime map's
-// runs at Fn_T = 1.5 and 2.25, about 6 minutes on one thread (3 would take 20); each half of Fn_T =
-// 2.25's window drier than either half of 1.5's (the map of 2026-12-18: halves 0.50 and 0.64 against 0.97
-// and 0.81). Stated plainly: at T/dx = 3 the face holds no water of its own at any Froude number once the
-// wake has developed (Fn_T 0.7-1.25 dry 75-78%, cases/transom/README.md, "The wet transom needs the
-// resolution"); this order holds on the young wake of the short window and the stem bow's surge (the body
-// meets Fn_T 1.15 at 1.5), and fails with the ramp bow (1.5 dry 100%). A check that finds the wet transom
-// needs T/dx >= 6: the long validation's WetTransomAndRegimeOrderAtSixParticlesPerDraft (Fn_T 1.0 dry
-// 0%, 1.5 94%; about 10 minutes on 2 cores, beyond the suite's budget until issue 18's speed).
-TEST(Validation, TransomRegimeOrderAtThreeParticlesPerDraft) {
-    const sph::test::TransomRun wetter = sph::test::runRegimePoint(1.5, 3.0);
-    const sph::test::TransomRun drier = sph::test::runRegimePoint(2.25, 3.0);
-    sph::test::expectDrierBeyondTheWindowsError(wetter, drier);
+// The wet transom and the ventilation regime's order (issue 19; tests/transom_validation.hpp) where the
+// model can hold water on the face, T/dx = 4.5 (at T/dx = 3 it holds none at any Froude number once the
+// wake has developed: cases/transom/README.md, "The wet transom needs the resolution"), in the layout of
+// that study: the ramp bow, a ramp of 20 T/U, the transom 2 lambda0 from the back wall, 4 lambda0 of
+// travel before the window; Fn_T = 0.7 (4 lambda0 of window, water 1.6 lambda0 = 5 T deep) and 1.5
+// (3 lambda0, the default depth lambda0/3 = 4.7 T), about 6 minutes of one thread.
+// Bounds: the transom wet at Fn_T = 0.7 at least half the time (the LES of Peltonen et al. 2021 is wet at
+// 1.75, and steady dry-transom flow exists only above about 2.2, Vanden-Broeck 1980: a transom at 0.7 is
+// wet), and drier at 1.5 beyond the window's error (the regime's order, the same sources; the model's
+// 1.5 is dry, earlier than the LES, the resolution's doing: the same README).
+// It replaces the order of Fn_T 1.5 and 2.25 at T/dx = 3 (until 2026-12-20), which a perturbation of c0
+// by 1e-7 flipped (1.5's halves 0.86 and 1.00 against 2.25's 1.00 and 0.87): at T/dx = 3 both faces are
+// dry once the wake has developed, and that order held on the young wake's chance (tests/README.md).
+TEST(Validation, TransomWetToDryAtFourAndAHalfParticlesPerDraft) {
+    const double defaultDepth = sph::cases::TransomParams{}.depthOverLambda0; // lambda0/3
+    const sph::test::TransomRun wet = sph::test::runWetTransomPoint(0.7, 4.5, 1.6, 4.0, 2.0);
+    const sph::test::TransomRun drier = sph::test::runWetTransomPoint(1.5, 4.5, defaultDepth, 3.0, 2.0);
+    ASSERT_TRUE(wet.stopped.empty()) << wet.stopped;
+    EXPECT_LT(wet.results.dryFraction, 0.5);
+    sph::test::expectDrierBeyondTheWindowsError(wet, drier);
 }

@@ -84,21 +84,12 @@ TEST(TransomValidation, RegimeOrderFroude175And3) {
 // is wet), and drier at 1.5 than at 1.0 beyond the window's error (the regime's order, the same
 // sources).
 TEST(TransomValidation, WetTransomAndRegimeOrderAtSixParticlesPerDraft) {
-    const auto point = [](double froude, double depthOverLambda0, double windowLengths) {
-        TransomParams p;
-        p.froude = froude;
-        p.resolution = 6.0;
-        p.bow = Bow::Ramp;
-        p.rampTime = 20.0;
-        p.developLengths = 4.0;
-        p.windowLengths = windowLengths;
-        p.depthOverLambda0 = depthOverLambda0;
-        std::ostringstream name;
-        name << "transom_validation_wet_fn" << froude << "_res6";
-        return sph::test::runTransom(p, name.str(), 1);
-    };
-    const auto [wet, drier] = sideBySide([&] { return point(1.0, 0.8, 6.0); },
-                                         [&] { return point(1.5, TransomParams{}.depthOverLambda0, 4.0); });
+    const double startGap = TransomParams{}.startGap; // lambda0/4
+    const auto [wet, drier] = sideBySide(
+        [&] { return sph::test::runWetTransomPoint(1.0, 6.0, 0.8, 6.0, startGap); },
+        [&] {
+            return sph::test::runWetTransomPoint(1.5, 6.0, TransomParams{}.depthOverLambda0, 4.0, startGap);
+        });
     ASSERT_TRUE(wet.stopped.empty()) << wet.stopped;
     EXPECT_LT(wet.results.dryFraction, 0.5);
     sph::test::expectDrierBeyondTheWindowsError(wet, drier);

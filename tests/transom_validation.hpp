@@ -135,8 +135,8 @@ inline void expectWaterOnTheBottom(const TransomRun& run, bool fullCriteria) {
 // upstream_state.hpp) within 5% of the one it is towed at: the literature's regime boundaries lie 0.4-0.5
 // apart in Fn_T (Peltonen et al. 2021: wet at 1.75, critical at 2.66, dry at 3.17; steady dry flow from
 // about 2.2, Vanden-Broeck 1980), so 5% (0.1-0.125) keeps a run on its side of them. The closed tank's
-// surge fails it today (1.73 and 2.12 for 2 and 2.5 at T/dx = 3, cases/transom/README.md): the long
-// validation checks it, the suite prints it.
+// surge fails it today (1.82 and 2.12 for 2 and 2.5 at T/dx = 3 with the ramp bow, 1.73 and 2.12 with the
+// stem, cases/transom/README.md): the long validation checks it, the suite prints it.
 inline void expectTheBodyMeetsItsFroudeNumber(const TransomRun& run, double froude) {
     const cases::TransomResults& r = run.results;
     std::cout << "  Froude number met " << r.effectiveFroude << " (towed at " << froude << "), level ahead "
@@ -155,6 +155,25 @@ inline TransomRun runRegimePoint(double froude, double resolution) {
     p.windowLengths = 1.0;
     std::ostringstream name;
     name << "transom_regime_fn" << froude << "_res" << resolution;
+    return runTransom(p, name.str(), 1);
+}
+
+// A run in the layout of cases/transom/README.md, "The wet transom needs the resolution": the ramp bow,
+// a ramp of 20 T/U, 4 lambda0 of travel before a window of windowLengths; Fn_T = froude at T/dx =
+// resolution, the water depthOverLambda0 deep, the transom startGap lambda0 from the back wall; one thread.
+inline TransomRun runWetTransomPoint(double froude, double resolution, double depthOverLambda0,
+                                     double windowLengths, double startGap) {
+    cases::TransomParams p;
+    p.froude = froude;
+    p.resolution = resolution;
+    p.bow = cases::Bow::Ramp;
+    p.rampTime = 20.0;
+    p.startGap = startGap;
+    p.developLengths = 4.0;
+    p.windowLengths = windowLengths;
+    p.depthOverLambda0 = depthOverLambda0;
+    std::ostringstream name;
+    name << "transom_wet_fn" << froude << "_res" << resolution;
     return runTransom(p, name.str(), 1);
 }
 

@@ -83,6 +83,11 @@ int main(int argc, char** argv) {
                    "Transom: the water's depth [lambda0]; a deeper tank lowers the surge the body's drag "
                    "pushes ahead of it (cases/transom/README.md) at proportionally more particles; "
                    "default 1/3");
+    app.add_option(
+        "--start-gap", o.startGap,
+        "Transom, towed tank: the transom face's distance from the back wall at the start "
+        "[lambda0]; at low Fn_T lambda0 is short and the default puts the face within a few T of "
+        "the wall (cases/transom/README.md, \"The wet transom needs the resolution\"); default 1/4");
     app.add_option("--tank", o.tank,
                    "Transom: towed (the body towed through a closed tank of still water; its drag pushes a "
                    "surge ahead of it, so it meets a lower Froude number) or channel (the body at rest in "
@@ -93,7 +98,7 @@ int main(int argc, char** argv) {
                    "Transom: the bow's shape: stem (the bottom rises at 1:3 over 3 T to the still waterline, "
                    "then a vertical stem; the water turning the stem's corner sheds cavities that run under "
                    "the bottom at Fn_T 2.5) or ramp (the same slope over 7.5 T to 1.5 T above the water, the "
-                   "body 15 T long; no cavities, less surge: cases/transom/README.md); default stem")
+                   "body 15 T long; no cavities, less surge: cases/transom/README.md); default ramp")
         ->transform(sph::cases::choiceOf(sph::cases::bowsByName()));
     app.add_option("--end-time", o.endTime, "Simulated time to run [s]; default: the case's");
     app.add_option("--output-interval", o.outputInterval,

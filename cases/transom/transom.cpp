@@ -248,6 +248,10 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     p.windowLengths = checkedOption(o.window, "--window", 0.25, 20.0, windowLengthsOf(p), "lambda0");
     p.developLengths = checkedOption(o.develop, "--develop", 0.5, 40.0, p.developLengths, "lambda0");
     p.depthOverLambda0 = checkedOption(o.depth, "--depth", 0.1, 3.0, p.depthOverLambda0, "lambda0");
+    if (o.startGap && p.tank == Tank::Channel)
+        throw std::invalid_argument(
+            "--start-gap applies to the towed tank (the channel places its body itself)");
+    p.startGap = checkedOption(o.startGap, "--start-gap", 0.05, 10.0, p.startGap, "lambda0");
     // The paper's dx is that of its 480,000 particles in the towed tank, in either tank.
     TransomParams towed = p;
     towed.tank = Tank::Towed;
@@ -313,6 +317,7 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     setup.configKeys.emplace_back("window", p.windowLengths);
     setup.configKeys.emplace_back("develop", p.developLengths);
     setup.configKeys.emplace_back("depth", p.depthOverLambda0);
+    if (p.tank == Tank::Towed) setup.configKeys.emplace_back("start-gap", p.startGap);
     setup.configWords.emplace_back("tank", toString(p.tank));
     setup.configWords.emplace_back("bow", toString(p.bow));
 

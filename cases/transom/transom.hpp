@@ -14,10 +14,10 @@ struct TransomParams {
     double froude = 2.5;      // Fn_T = U / sqrt(g T) [-]
     double draft = 1.0;       // T [m]
     double resolution = 3.0;  // particles across the draft, T / dx [-]
-    Bow bow = Bow::Stem;      // the bow's shape; makeTransomSetup sets the three lengths below from it
-    double bodyLength = 10.0; // body length L_b / T, transom to bow
-    double bowLength = 3.0;   // length of the sloped bow / T: the bottom rises from -T to bowTop
-    double bowTop = 0.0;      // where the sloped bow meets the vertical stem, above still water / T
+    Bow bow = Bow::Ramp;      // the bow's shape; makeTransomSetup sets the three lengths below from it
+    double bodyLength = 15.0; // body length L_b / T, transom to bow (shapeBow's for the ramp)
+    double bowLength = 7.5;   // length of the sloped bow / T: the bottom rises from -T to bowTop
+    double bowTop = 1.5;      // where the sloped bow meets the vertical stem, above still water / T
     double freeboard = 4.0;   // body top above still water / T (run-up U^2/2g 3.1 T, Fn 2.5)
     double depthOverLambda0 = 1.0 / 3.0; // water depth / lambda0
     double rampTime = 5.0;               // speed ramp (1 - cos) / 2 over this time [T / U]
