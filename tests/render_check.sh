@@ -24,14 +24,18 @@ render() {
         > "$out/render.log" 2>&1
 }
 # On a loaded machine the X server xvfb-run starts is sometimes not reachable yet ("bad X server
-# connection", seen once in a suite run beside a long run): that one failure, of the harness and not of
-# the output, gets one more try; any other failure fails the test.
-if ! render; then
+# connection"; seen in suite runs beside long runs, twice in a row on 2026-12-20 with four processes on
+# the two cores): that failure, of the harness and not of the output, gets up to three more tries, 5, 15
+# and 30 s apart; any other failure fails the test.
+tries=0
+until render; do
     grep -q "bad X server connection" "$out/render.log" || { echo "render_check: pvbatch failed:"; tail -5 "$out/render.log"; exit 1; }
-    echo "render_check: X server not reachable, trying once more"
-    sleep 5
-    render || { echo "render_check: pvbatch failed:"; tail -5 "$out/render.log"; exit 1; }
-fi
+    tries=$((tries + 1))
+    [ "$tries" -le 3 ] || { echo "render_check: X server not reachable in 4 tries:"; tail -5 "$out/render.log"; exit 1; }
+    pause=$(( tries == 1 ? 5 : (tries == 2 ? 15 : 30) ))
+    echo "render_check: X server not reachable, trying again in $pause s"
+    sleep "$pause"
+done
 grep "render_transom:" "$out/render.log"
 if grep -q $'\e' "$out/render.log"; then echo "render_check: ANSI escapes in pvbatch's log"; exit 1; fi
 [ -f "$out/stern.png" ] || { echo "render_check: no PNG written"; exit 1; }
