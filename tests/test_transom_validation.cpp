@@ -64,14 +64,12 @@ TEST(TransomValidation, HighFroude3) {
     EXPECT_LE(run.results.lambdaOverLambda0, 1.05);
 }
 
-// The ventilation regime's order at the default T/dx = 3 (issue 19; tests/transom_validation.hpp):
-// the regime map's runs at Fn_T = 1.75 (wet in the literature) and 3 (dry there), side by side, one
-// thread each; each half of Fn_T = 3's window drier than either half of 1.75's.
-TEST(TransomValidation, RegimeOrderFroude175And3) {
-    const auto [wet, dry] = sideBySide([] { return sph::test::runRegimePoint(1.75, kResolution); },
-                                       [] { return sph::test::runRegimePoint(3.0, kResolution); });
-    sph::test::expectDrierBeyondTheWindowsError(wet, dry);
-}
+// The ventilation regime's order is not checked at the default T/dx = 3 (until 2026-12-20 Fn_T 1.75
+// against 3, the regime map's runs): at T/dx = 3 no face holds water of its own once the wake has
+// developed, and the suite's analogue (1.5 against 2.25) flipped under a perturbation of c0 by 1e-7
+// (tests/README.md); with the ramp bow 1.75 reads a half of 100% dry. The order is checked where the face
+// can hold water: below at T/dx = 6, and in the suite at 4.5
+// (TransomWetToDryAtFourAndAHalfParticlesPerDraft).
 
 // The wet transom and the regime's order where the model can hold water on the face (issue 19;
 // cases/transom/README.md, "The wet transom needs the resolution"): at T/dx = 3 the face holds none at

@@ -144,20 +144,6 @@ inline void expectTheBodyMeetsItsFroudeNumber(const TransomRun& run, double frou
     EXPECT_NEAR(r.effectiveFroude, froude, 0.05 * froude);
 }
 
-// The regime map's run (scripts/regime_map.sh): Fn_T = froude at T/dx = resolution, 2 lambda0 of travel
-// before a window of 1 lambda0 (about 1 lambda0 of developed wake: the dry fraction is the transom's
-// near field), one thread.
-inline TransomRun runRegimePoint(double froude, double resolution) {
-    cases::TransomParams p;
-    p.froude = froude;
-    p.resolution = resolution;
-    p.developLengths = 2.0;
-    p.windowLengths = 1.0;
-    std::ostringstream name;
-    name << "transom_regime_fn" << froude << "_res" << resolution;
-    return runTransom(p, name.str(), 1);
-}
-
 // A run in the layout of cases/transom/README.md, "The wet transom needs the resolution": the ramp bow,
 // a ramp of 20 T/U, 4 lambda0 of travel before a window of windowLengths; Fn_T = froude at T/dx =
 // resolution, the water depthOverLambda0 deep, the transom startGap lambda0 from the back wall; one thread.
