@@ -27,12 +27,10 @@ render() {
 # connection"; seen in suite runs beside long runs, twice in a row on 2026-12-20 with four processes on
 # the two cores): that failure, of the harness and not of the output, gets up to three more tries, 5, 15
 # and 30 s apart; any other failure fails the test.
-tries=0
-until render; do
+for pause in 5 15 30 ""; do
+    render && break
     grep -q "bad X server connection" "$out/render.log" || { echo "render_check: pvbatch failed:"; tail -5 "$out/render.log"; exit 1; }
-    tries=$((tries + 1))
-    [ "$tries" -le 3 ] || { echo "render_check: X server not reachable in 4 tries:"; tail -5 "$out/render.log"; exit 1; }
-    pause=$(( tries == 1 ? 5 : (tries == 2 ? 15 : 30) ))
+    [ -n "$pause" ] || { echo "render_check: X server not reachable in 4 tries:"; tail -5 "$out/render.log"; exit 1; }
     echo "render_check: X server not reachable, trying again in $pause s"
     sleep "$pause"
 done

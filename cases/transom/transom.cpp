@@ -220,15 +220,10 @@ double transomFluidArea(const TransomParams& p) {
 }
 
 void shapeBow(TransomParams& p) {
-    if (p.bow == Bow::Stem) {
-        p.bowLength = 3.0;
-        p.bowTop = 0.0;
-        p.bodyLength = 10.0;
-    } else { // the same slope on up to 1.5 T above the water, the flat bottom 7.5 T long
-        p.bowLength = 7.5;
-        p.bowTop = 1.5;
-        p.bodyLength = 15.0;
-    }
+    const BowShape s = bowShapeOf(p.bow);
+    p.bodyLength = s.bodyLength;
+    p.bowLength = s.bowLength;
+    p.bowTop = s.bowTop;
 }
 
 CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::string& name) {

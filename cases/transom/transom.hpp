@@ -9,16 +9,27 @@
 
 namespace sph::cases {
 
+// The body's lengths for a bow shape, / T: stem (the bottom rises at 1:3 over 3 T to the still
+// waterline, then a vertical stem; the body 10 T long) or ramp (the same slope on to 1.5 T above the
+// water, the flat bottom 7.5 T; the body 15 T long).
+struct BowShape {
+    double bodyLength, bowLength, bowTop;
+};
+constexpr BowShape bowShapeOf(Bow bow) {
+    return bow == Bow::Stem ? BowShape{10.0, 3.0, 0.0} : BowShape{15.0, 7.5, 1.5};
+}
+constexpr BowShape kRampBow = bowShapeOf(Bow::Ramp); // the default bow's lengths
+
 // Lengths in units of the draft T, times in units of T / U, unless stated.
 struct TransomParams {
-    double froude = 2.5;      // Fn_T = U / sqrt(g T) [-]
-    double draft = 1.0;       // T [m]
-    double resolution = 3.0;  // particles across the draft, T / dx [-]
-    Bow bow = Bow::Ramp;      // the bow's shape; makeTransomSetup sets the three lengths below from it
-    double bodyLength = 15.0; // body length L_b / T, transom to bow (shapeBow's for the ramp)
-    double bowLength = 7.5;   // length of the sloped bow / T: the bottom rises from -T to bowTop
-    double bowTop = 1.5;      // where the sloped bow meets the vertical stem, above still water / T
-    double freeboard = 4.0;   // body top above still water / T (run-up U^2/2g 3.1 T, Fn 2.5)
+    double froude = 2.5;     // Fn_T = U / sqrt(g T) [-]
+    double draft = 1.0;      // T [m]
+    double resolution = 3.0; // particles across the draft, T / dx [-]
+    Bow bow = Bow::Ramp;     // the bow's shape; makeTransomSetup sets the three lengths below from it
+    double bodyLength = kRampBow.bodyLength; // body length L_b / T, transom to bow
+    double bowLength = kRampBow.bowLength; // length of the sloped bow / T: the bottom rises from -T to bowTop
+    double bowTop = kRampBow.bowTop; // where the sloped bow meets the vertical stem, above still water / T
+    double freeboard = 4.0;          // body top above still water / T (run-up U^2/2g 3.1 T, Fn 2.5)
     double depthOverLambda0 = 1.0 / 3.0; // water depth / lambda0
     double rampTime = 5.0;               // speed ramp (1 - cos) / 2 over this time [T / U]
     double startGap = 0.25;              // initial transom distance from the back wall / lambda0
