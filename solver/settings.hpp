@@ -84,7 +84,9 @@ struct SolverSettings {
     bool tensionControl = false;
     neighbors::Box domain{Vec::Zero(), Vec::Ones()}; // box of the neighbour grid [m]
     PairLoop pairLoop = PairLoop::Symmetric;
-    PairPrecision pairPrecision = PairPrecision::Double;
+    // A pair's arithmetic in float (1.12 times the step rate, scripts/benchmark/README.md); sums and
+    // integration stay double.
+    PairPrecision pairPrecision = PairPrecision::Single;
     // The particles whose neighbours' force each rates pass sums (Simulation::forceOn: a body's drag,
     // from the symmetric pass's reactions); none: nothing summed.
     std::optional<ParticleType> measureForceOn;

@@ -183,11 +183,10 @@ int main(int argc, char** argv) {
                    "(consistent with free-slip walls); default: on")
         ->transform(sph::cases::choiceOf(onOff));
     app.add_option("--pair-precision", o.pairPrecision,
-                   "Precision of a neighbour pair's quantities and terms: double, or single (float: about "
-                   "1.1 times the step rate; r_ab, v_ab and rho_a - rho_b formed in double, then rounded; "
-                   "each particle's sums, the time step and the integration in double; not yet the "
-                   "default: the suite's transom checks at T/dx = 2 and 3 read other values, "
-                   "scripts/benchmark/README.md); default double")
+                   "Precision of a neighbour pair's quantities and terms: single (float: 1.12 times the step "
+                   "rate, scripts/benchmark/README.md; r_ab, v_ab and rho_a - rho_b formed in double, then "
+                   "rounded; each particle's sums, the time step and the integration in double) or double; "
+                   "default single")
         ->transform(sph::cases::choiceOf(sph::pairPrecisionByName()));
     app.add_option("--density-band", o.densityBand,
                    "Health monitor: stop when a fluid density leaves rho0 (1 +- band) [-]; default 0.3");
