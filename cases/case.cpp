@@ -115,6 +115,8 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     s.shiftingMaxPressure = checkedOption(o.shiftingMaxPressure, "--shifting-max-pressure", -1e12, 1e12,
                                           s.shiftingMaxPressure, "Pa");
     if (o.tensionControl) s.tensionControl = *o.tensionControl;
+    s.eos.minPressure =
+        checkedOption(o.cavitationPressure, "--cavitation-pressure", -1e9, 0.0, s.eos.minPressure, "Pa");
     if (s.tensionControl && s.viscosity == ViscosityModel::None)
         throw std::invalid_argument("--tension-control on: the tensile instability control is built for the "
                                     "artificial viscosity, not --viscosity none");

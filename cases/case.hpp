@@ -77,6 +77,7 @@ struct RunOverrides {
     std::optional<double> shiftingMaxPressure; // only fluid below this pressure is shifted [Pa]
     std::optional<double> densityDiffusion;    // density diffusion coefficient delta [-], 0 = off
     std::optional<bool> tensionControl;        // the difference form of the pressure gradient in tension
+    std::optional<double> cavitationPressure;  // the lowest pressure the fluid holds [Pa]
     bool paperResolution = false;              // --resolution paper (cases that have one)
     std::optional<double> froude;              // transom: Fn_T [-]
     std::optional<double> draft;               // transom: T [m]

@@ -3,6 +3,8 @@
 
 #include "solver/particles.hpp"
 
+#include <algorithm>
+
 namespace sph {
 
 void applyEquationOfState(const TaitEos& eos, ParticleSet& ps) {
@@ -23,7 +25,7 @@ void applyEquationOfState(const TaitEos& eos, ParticleSet& ps) {
             ratioGamma = std::pow(ratio, eos.gamma);
             ratioHalf = std::pow(ratio, halfGammaMinusOne);
         }
-        ps.p[i] = B * (ratioGamma - 1.0);
+        ps.p[i] = std::max(B * (ratioGamma - 1.0), eos.minPressure);
         ps.c[i] = eos.c0 * ratioHalf;
         ps.pOverRho2[i] = ps.p[i] / (ps.rho[i] * ps.rho[i]);
     }

@@ -50,7 +50,8 @@ void extrapolateWallPressure(ParticleSet& ps, const neighbors::CellGrid& grid,
                              const Vec& bodyAcceleration, Real pMin) {
     const int n = ps.size();
     // A pressure below -B/2 would need a density under 0.9 rho0: far outside weak compressibility.
-    const Real lowest = std::max(pMin, -0.5 * eos.stiffness());
+    // Nor below the pressure at which the water cavitates (eos.minPressure).
+    const Real lowest = std::max({pMin, eos.minPressure, -0.5 * eos.stiffness()});
 #pragma omp parallel for schedule(static)
     for (int w = 0; w < n; ++w) {
         if (!ps.isWallOrBody(w)) continue;

@@ -28,6 +28,7 @@ expect_error "wall-repulsion" --case dam_break --wall-repulsion -1
 expect_error "shifting" --case dam_break --shifting -0.1
 expect_error "--shifting-max-pressure must be in" --case dam_break --shifting-max-pressure 1e13
 expect_error "--density-diffusion must be in \\[0, 1\\], got 2" --case dam_break --density-diffusion 2
+expect_error "--cavitation-pressure must be in \\[-1e+09, 0\\] Pa, got 5" --case dam_break --cavitation-pressure 5
 expect_error "--boundary-floor: must be one of off, on, got .maybe." --case dam_break --boundary-floor maybe
 expect_error "--viscosity: must be one of artificial, none, got .laminar." --case dam_break --viscosity laminar
 expect_error "--shifting-surface: must be one of dropped, tangential, got .normal." --case dam_break --shifting-surface normal
@@ -84,6 +85,14 @@ if (cd "$tmp" && "$exe" --case transom --froude 1 --resolution 2 --end-time 0.00
     echo "ok: transom --start-gap rerun from config.toml"
 else
     echo "FAIL: transom --start-gap lost in config.toml"; fail=1
+fi
+# The cavitation pressure is part of config.toml (and left out when there is none).
+if (cd "$tmp" && "$exe" --case dam_break --resolution 10 --end-time 0.001 --cavitation-pressure -98985 --output cav1 >/dev/null &&
+    "$exe" --config cav1/config.toml --output cav2 >/dev/null) && grep -q "^cavitation-pressure = -98985$" "$tmp/cav2/config.toml" &&
+    ! grep -q "cavitation" "$tmp/run1/config.toml"; then
+    echo "ok: --cavitation-pressure rerun from config.toml"
+else
+    echo "FAIL: --cavitation-pressure lost in config.toml (or written without it)"; fail=1
 fi
 # The transom's wall repulsion switched off (its default is g T) stays off, and shifting switched on
 # (default off) stays on, when rerun from config.toml.

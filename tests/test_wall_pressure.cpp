@@ -138,6 +138,43 @@ TEST(WallPressure, MirrorsSuction) {
     }
 }
 
+// The water holds no tension below its cavitation pressure (--cavitation-pressure, eos.minPressure): fluid
+// whose density asks for -300 Pa takes the floor of -100 Pa from the equation of state, P/rho^2 with it, and
+// the wall that mirrors it the same; fluid above the floor (compressed, +500 Pa) keeps its Tait pressure.
+TEST(WallPressure, NeitherFluidNorWallHoldsTensionBelowTheCavitationPressure) {
+    TaitEos eos;
+    eos.c0 = 20.0;
+    eos.minPressure = -100.0;
+    const Extrapolated e =
+        extrapolate(fluidOverWall(eos, 0.2, ParticleType::Wall, [](Real, Real) { return -300.0; }), eos,
+                    Vec::Zero(), Vec::Zero());
+    int fluid = 0, walls = 0;
+    for (int a = 0; a < e.ps.size(); ++a) {
+        if (e.ps.isFluid(a)) {
+            ++fluid;
+            EXPECT_LT(eos.pressure(e.ps.rho[a]), -299.0); // the density is that of -300 Pa
+            EXPECT_EQ(e.ps.p[a], -100.0);
+            EXPECT_EQ(e.ps.pOverRho2[a], -100.0 / (e.ps.rho[a] * e.ps.rho[a]));
+        } else if (e.ps.r[a].y() > -2.0 * kDx) {
+            ++walls;
+            EXPECT_NEAR(e.ps.p[a], -100.0, 1e-9);
+        }
+    }
+    EXPECT_GT(fluid, 100);
+    EXPECT_GT(walls, 30);
+    // With gravity reversed the hydrostatic term would take the walls below the fluid's floor (to about
+    // -100 - rho0 g 2 dx = -490 Pa): the floor holds them at it.
+    const Extrapolated reversed =
+        extrapolate(fluidOverWall(eos, 0.2, ParticleType::Wall, [](Real, Real) { return -300.0; }), eos,
+                    Vec(0.0, 9.81), Vec::Zero());
+    for (int a = 0; a < reversed.ps.size(); ++a)
+        if (!reversed.ps.isFluid(a) && reversed.ps.r[a].y() > -2.0 * kDx) EXPECT_EQ(reversed.ps.p[a], -100.0);
+    const Extrapolated compressed =
+        extrapolate(fluidOverWall(eos, 0.2, ParticleType::Wall, uniform), eos, Vec::Zero(), Vec::Zero());
+    for (int a = 0; a < compressed.ps.size(); ++a)
+        if (compressed.ps.isFluid(a)) EXPECT_NEAR(compressed.ps.p[a], 500.0, 1e-6);
+}
+
 // Floored (pMin = 0, the default --boundary-floor on): the same wall under suction takes p = 0 and
 // rho = rho0, while under compression (+300 Pa) it still mirrors the fluid exactly.
 TEST(WallPressure, FlooredWallCarriesCompressionButNoSuction) {

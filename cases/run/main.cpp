@@ -142,6 +142,10 @@ int main(int argc, char** argv) {
         "Density diffusion between fluid particles, 2 delta h c0 times the Laplacian of the density "
         "less its hydrostatic part (delta-SPH, Molteni & Colagrossi 2009, in the form of Fourtakas "
         "et al. 2019): the coefficient delta [-], 0 = off; default 0 (delta-SPH uses 0.1)");
+    app.add_option("--cavitation-pressure", o.cavitationPressure,
+                   "The lowest (gauge) pressure the water holds [Pa]: below it the fluid's and the walls' "
+                   "pressure is held at it, as water cavitates (p_v - p_atm = -98985 Pa at 20 C); in "
+                   "[-1e9, 0]; default: no floor");
     app.add_option("--boundary-viscosity", o.boundaryViscosity,
                    "Factor on alpha between fluid and wall/body particles [-], 0 = free-slip walls; "
                    "default: the case's (transom 0, the others 1)");

@@ -120,6 +120,8 @@ std::string effectiveConfig(const CaseSetup& setup) {
         out << "shifting-max-pressure = " << num(s.shiftingMaxPressure) << "\n";
     out << "density-diffusion = " << num(s.densityDiffusion) << "\n";
     out << "tension-control = \"" << (s.tensionControl ? "on" : "off") << "\"\n";
+    if (std::isfinite(s.eos.minPressure)) // no floor, the default, is left out
+        out << "cavitation-pressure = " << num(s.eos.minPressure) << "\n";
     for (const auto& [key, value] : setup.configKeys) out << key << " = " << num(value) << "\n";
     for (const auto& [key, word] : setup.configWords) out << key << " = \"" << word << "\"\n";
     out << std::setprecision(6) << "# derived: dx = " << s.dx << " m, h = " << s.h()
