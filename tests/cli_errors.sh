@@ -89,7 +89,7 @@ fi
 # The cavitation pressure is part of config.toml (and left out when there is none).
 if (cd "$tmp" && "$exe" --case dam_break --resolution 10 --end-time 0.001 --cavitation-pressure -98985 --output cav1 >/dev/null &&
     "$exe" --config cav1/config.toml --output cav2 >/dev/null) && grep -q "^cavitation-pressure = -98985$" "$tmp/cav2/config.toml" &&
-    ! grep -q "cavitation" "$tmp/run1/config.toml"; then
+    grep -q "^tension-control" "$tmp/run1/config.toml" && ! grep -q "cavitation" "$tmp/run1/config.toml"; then
     echo "ok: --cavitation-pressure rerun from config.toml"
 else
     echo "FAIL: --cavitation-pressure lost in config.toml (or written without it)"; fail=1

@@ -145,9 +145,9 @@ TEST(WallPressure, NeitherFluidNorWallHoldsTensionBelowTheCavitationPressure) {
     TaitEos eos;
     eos.c0 = 20.0;
     eos.minPressure = -100.0;
-    const Extrapolated e =
-        extrapolate(fluidOverWall(eos, 0.2, ParticleType::Wall, [](Real, Real) { return -300.0; }), eos,
-                    Vec::Zero(), Vec::Zero());
+    const ParticleSet inSuction =
+        fluidOverWall(eos, 0.2, ParticleType::Wall, [](Real, Real) { return -300.0; });
+    const Extrapolated e = extrapolate(inSuction, eos, Vec::Zero(), Vec::Zero());
     int fluid = 0, walls = 0;
     for (int a = 0; a < e.ps.size(); ++a) {
         if (e.ps.isFluid(a)) {
@@ -164,9 +164,7 @@ TEST(WallPressure, NeitherFluidNorWallHoldsTensionBelowTheCavitationPressure) {
     EXPECT_GT(walls, 30);
     // With gravity reversed the hydrostatic term would take the walls below the fluid's floor (to about
     // -100 - rho0 g 2 dx = -490 Pa): the floor holds them at it.
-    const Extrapolated reversed =
-        extrapolate(fluidOverWall(eos, 0.2, ParticleType::Wall, [](Real, Real) { return -300.0; }), eos,
-                    Vec(0.0, 9.81), Vec::Zero());
+    const Extrapolated reversed = extrapolate(inSuction, eos, Vec(0.0, 9.81), Vec::Zero());
     for (int a = 0; a < reversed.ps.size(); ++a)
         if (!reversed.ps.isFluid(a) && reversed.ps.r[a].y() > -2.0 * kDx) EXPECT_EQ(reversed.ps.p[a], -100.0);
     const Extrapolated compressed =
