@@ -38,6 +38,8 @@ void checkCaseOptions(const CaseInfo& info, const RunOverrides& o) {
         throw std::invalid_argument("case '" + info.name + "' takes no --depth");
     if (o.startGap && !info.takesWindow)
         throw std::invalid_argument("case '" + info.name + "' takes no --start-gap");
+    if (o.aheadGap && !info.takesWindow)
+        throw std::invalid_argument("case '" + info.name + "' takes no --ahead-gap");
     if (o.tank && !info.takesWindow) throw std::invalid_argument("case '" + info.name + "' takes no --tank");
     if (o.bow && !info.takesWindow) throw std::invalid_argument("case '" + info.name + "' takes no --bow");
     if (o.paperResolution && !info.hasPaperResolution)

@@ -86,6 +86,7 @@ struct RunOverrides {
     std::optional<double> develop;             // transom: travel after the ramp before the window [lambda0]
     std::optional<double> depth;               // transom: water depth [lambda0]
     std::optional<double> startGap;            // transom, towed: transom to back wall at t = 0 [lambda0]
+    std::optional<double> aheadGap;            // transom, towed: bow to far wall at the end [lambda0]
     std::optional<Tank> tank;                  // transom: towed tank or open channel
     std::optional<Bow> bow;                    // transom: the bow's shape
 };

@@ -41,6 +41,9 @@ expect_error "--depth must be in" --case transom --depth 0.05
 expect_error "--start-gap must be in" --case transom --start-gap 0
 expect_error "--start-gap applies to the towed tank" --case transom --tank channel --start-gap 1
 expect_error "takes no --start-gap" --case dam_break --start-gap 1
+expect_error "--ahead-gap must be in" --case transom --ahead-gap 0
+expect_error "--ahead-gap applies to the towed tank" --case transom --tank channel --ahead-gap 1
+expect_error "takes no --ahead-gap" --case dam_break --ahead-gap 1
 expect_error "--tank: must be one of channel, towed, got .open." --case transom --tank open
 expect_error "takes no --tank" --case dam_break --tank channel
 expect_error "--bow: must be one of ramp, stem, got .round." --case transom --bow round
@@ -79,12 +82,13 @@ if (cd "$tmp" && "$exe" --case transom --froude 3 --draft 0.5 --resolution 2 --e
 else
     echo "FAIL: transom config.toml lost --froude, --draft, --boundary, --boundary-viscosity, --boundary-floor, --wall-repulsion, --ramp, --window, --tank or --bow"; fail=1
 fi
-# The towed tank's start gap is part of its config.toml.
-if (cd "$tmp" && "$exe" --case transom --froude 1 --resolution 2 --end-time 0.001 --start-gap 2 --output tr5 >/dev/null &&
-    "$exe" --config tr5/config.toml --output tr6 >/dev/null) && grep -q "^start-gap = 2$" "$tmp/tr6/config.toml"; then
-    echo "ok: transom --start-gap rerun from config.toml"
+# The towed tank's start and ahead gaps are part of its config.toml.
+if (cd "$tmp" && "$exe" --case transom --froude 1 --resolution 2 --end-time 0.001 --start-gap 2 --ahead-gap 3 --output tr5 >/dev/null &&
+    "$exe" --config tr5/config.toml --output tr6 >/dev/null) && grep -q "^start-gap = 2$" "$tmp/tr6/config.toml" &&
+    grep -q "^ahead-gap = 3$" "$tmp/tr6/config.toml"; then
+    echo "ok: transom --start-gap/--ahead-gap rerun from config.toml"
 else
-    echo "FAIL: transom --start-gap lost in config.toml"; fail=1
+    echo "FAIL: transom --start-gap or --ahead-gap lost in config.toml"; fail=1
 fi
 # The cavitation pressure is part of config.toml (and left out when there is none).
 if (cd "$tmp" && "$exe" --case dam_break --resolution 10 --end-time 0.001 --cavitation-pressure -98985 --output cav1 >/dev/null &&

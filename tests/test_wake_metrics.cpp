@@ -280,3 +280,24 @@ TEST(Transom, WindowIsLongerBelowFroude225) {
     }());
     EXPECT_NEAR(setup.endTime, L.endTime, 1e-9);
 }
+
+// The far wall's echo of the surge (TransomLayout::echoTime): with no ramp the bow moves at U from the
+// start, the long wave at c = sqrt(g d) reaches the wall Lw ahead of it and comes back, and meets the
+// point `a` ahead of the bow at t = (2 Lw - a) / (c + U) (Lamb 1932, art. 169: long waves travel at
+// sqrt(g d) and a wall reflects them). More room ahead delays it by 2 / (c + U) per metre of room.
+TEST(Transom, FarWallEchoOfTheSurge) {
+    TransomParams p;
+    p.rampTime = 0.0;
+    const TransomLayout L = transomLayout(p);
+    const double c = std::sqrt(L.g * L.depth), a = TransomLayout::kEchoAhead * L.T;
+    const double wallAhead = L.tankLength - (L.transomStart + p.bodyLength * L.T);
+    EXPECT_NEAR(L.echoTime, (2.0 * wallAhead - a) / (c + L.U), 1e-9 * L.echoTime);
+    p.aheadGap += 1.0;
+    const TransomLayout roomier = transomLayout(p);
+    EXPECT_NEAR(roomier.echoTime - L.echoTime, 2.0 * (roomier.tankLength - L.tankLength) / (c + L.U), 1e-6);
+    // A ramp delays the bow, so the echo comes back later.
+    p.rampTime = 5.0;
+    EXPECT_GT(transomLayout(p).echoTime, roomier.echoTime);
+    p.tank = Tank::Channel;
+    EXPECT_TRUE(std::isinf(transomLayout(p).echoTime));
+}

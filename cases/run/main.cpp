@@ -88,6 +88,11 @@ int main(int argc, char** argv) {
         "Transom, towed tank: the transom face's distance from the back wall at the start "
         "[lambda0]; at low Fn_T lambda0 is short and the default puts the face within a few T of "
         "the wall (cases/transom/README.md, \"The wet transom needs the resolution\"); default 1/4");
+    app.add_option("--ahead-gap", o.aheadGap,
+                   "Transom, towed tank: the room ahead of the bow at the run's end [lambda0]; the surge the "
+                   "body's drag sends ahead comes back from the far wall, and the run's note says when it "
+                   "reaches the water the probe measures ahead of the bow (cases/transom/README.md, \"The "
+                   "developed wake\"); default 1/2");
     app.add_option("--tank", o.tank,
                    "Transom: towed (the body towed through a closed tank of still water; its drag pushes a "
                    "surge ahead of it, so it meets a lower Froude number) or channel (the body at rest in "

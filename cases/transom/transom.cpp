@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -184,12 +185,33 @@ TransomLayout transomLayout(const TransomParams& p) {
         L.dampingEnd = snapToLattice(p.dampingLengths * L.lambda0, L.dx);
         L.transomStart = snapToLattice(L.dampingEnd + (p.wakeLengths + 0.25) * L.lambda0, L.dx);
         L.tankLength = snapToLattice(L.transomStart + (p.bodyLength + p.channelAhead) * L.T, L.dx);
+        L.echoTime = farWallEchoTime(L, p.bodyLength * L.T, TransomLayout::kEchoAhead * L.T); // none
         return L;
     }
     L.transomStart = snapToLattice(p.startGap * L.lambda0, L.dx);
     const double bowAtEnd = L.transomX(L.endTime) + p.bodyLength * L.T;
     L.tankLength = snapToLattice(bowAtEnd + p.aheadGap * L.lambda0, L.dx);
+    L.echoTime = farWallEchoTime(L, p.bodyLength * L.T, TransomLayout::kEchoAhead * L.T);
     return L;
+}
+
+double farWallEchoTime(const TransomLayout& L, double bodyLength, double ahead) {
+    if (L.channel) return std::numeric_limits<double>::infinity();
+    const double c = std::sqrt(L.g * L.depth);
+    const double bowStart = L.transomX(0.0) + bodyLength;
+    const double wallTime = (L.tankLength - bowStart) / c;
+    // The echo's distance ahead of the point falls monotonically (both move towards each other).
+    auto gap = [&](double t) {
+        return L.tankLength - c * (t - wallTime) - (L.transomX(t) + bodyLength + ahead);
+    };
+    double lo = wallTime, hi = 2.0 * wallTime + 1.0;
+    if (gap(lo) <= 0.0) return lo;
+    while (gap(hi) > 0.0) hi *= 2.0;
+    for (int i = 0; i < 100; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (gap(mid) > 0.0 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
 }
 
 bool insideTransomBody(const TransomParams& p, double T, double xRel, double y, double inset) {
@@ -247,6 +269,10 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
         throw std::invalid_argument(
             "--start-gap applies to the towed tank (the channel places its body itself)");
     p.startGap = checkedOption(o.startGap, "--start-gap", 0.05, 10.0, p.startGap, "lambda0");
+    if (o.aheadGap && p.tank == Tank::Channel)
+        throw std::invalid_argument("--ahead-gap applies to the towed tank (the channel's inflow is "
+                                    "a fixed distance ahead of the bow)");
+    p.aheadGap = checkedOption(o.aheadGap, "--ahead-gap", 0.1, 20.0, p.aheadGap, "lambda0");
     // The paper's dx is that of its 480,000 particles in the towed tank, in either tank.
     TransomParams towed = p;
     towed.tank = Tank::Towed;
@@ -312,7 +338,10 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     setup.configKeys.emplace_back("window", p.windowLengths);
     setup.configKeys.emplace_back("develop", p.developLengths);
     setup.configKeys.emplace_back("depth", p.depthOverLambda0);
-    if (p.tank == Tank::Towed) setup.configKeys.emplace_back("start-gap", p.startGap);
+    if (p.tank == Tank::Towed) {
+        setup.configKeys.emplace_back("start-gap", p.startGap);
+        setup.configKeys.emplace_back("ahead-gap", p.aheadGap);
+    }
     setup.configWords.emplace_back("tank", toString(p.tank));
     setup.configWords.emplace_back("bow", toString(p.bow));
 
@@ -325,8 +354,12 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
          << (p.bowTop > 0.0 ? shortNumber(p.bowTop) + " T above the water" : std::string("the waterline"))
          << "), freeboard " << p.freeboard << " T; " << (L.channel ? "open channel " : "towing tank ")
          << L.tankLength / L.T << " T x depth " << L.depth / L.T << " T; ramp " << p.rampTime
-         << " T/U; window " << L.windowStart << "-" << L.endTime
-         << " s; effective Reynolds number U T / nu = "
+         << " T/U; window " << L.windowStart << "-" << L.endTime << " s";
+    if (!L.channel)
+        note << "; the surge's echo from the far wall " << TransomLayout::kEchoAhead
+             << " T ahead of the bow at " << L.echoTime << " s"
+             << (L.echoTime < L.endTime ? " (before the run's end)" : "");
+    note << "; effective Reynolds number U T / nu = "
          << effectiveReynoldsNumber(L.U, L.T, s.h(), s.alpha, s.eos.c0);
     setup.notes.push_back(note.str());
     return setup;

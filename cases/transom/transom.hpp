@@ -35,7 +35,7 @@ struct TransomParams {
     double startGap = 0.25;              // initial transom distance from the back wall / lambda0
     double developLengths = 6.0;         // travel after the ramp before the window / lambda0 (wake 3 lambda0)
     double windowLengths = 0.0;          // travel during the averaging window / lambda0; 0: windowLengthsOf
-    double aheadGap = 0.5;               // room ahead of the bow at the end / lambda0
+    double aheadGap = 0.5;               // towed: room ahead of the bow at the end / lambda0
     double wakeLengths = 3.0;            // stations from xi = 0 to this / lambda0
     double stationSpacing = 0.5;         // station spacing / T
     double sampleInterval = 0.5;         // eta sampling interval [T / U]
@@ -72,6 +72,11 @@ struct TransomLayout {
     double rampTime = 0;     // [s]
     double windowStart = 0;  // start of the averaging window [s]
     double endTime = 0;      // [s]
+    // Towed: when the long wave the bow sends ahead at the start, reflected by the far wall, is back at
+    // kEchoAhead ahead of the bow (the far end of the probe's water ahead of it) [s]; infinite in the
+    // channel. From then on the level the body meets holds the echo too (cases/transom/README.md).
+    double echoTime = 0;
+    static constexpr double kEchoAhead = 30.0; // [T]
 
     // x of the transom face at time t [m]: the integral of the ramped speed (towed), fixed (channel).
     double transomX(double t) const;
@@ -86,6 +91,11 @@ struct TransomLayout {
 };
 
 TransomLayout transomLayout(const TransomParams& p);
+
+// The echo's time (TransomLayout::echoTime) in a towed tank of this length and depth [s]: a long wave
+// at sqrt(g depth), leaving the bow at t = 0, reflected by the far wall at x = tankLength, meets the
+// point `ahead` in front of the bow, which follows the layout's transomX(t) + bodyLength.
+double farWallEchoTime(const TransomLayout& L, double bodyLength, double ahead);
 
 // The averaging window's travel / lambda0: p.windowLengths if set, else 3 below Fn_T = 2.25 and 2 above.
 // Below about 2.2-2.3 no steady dry-transom flow exists (VALIDATION.md section 3): the transom is wet
