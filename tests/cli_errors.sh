@@ -41,7 +41,7 @@ expect_error "--depth must be in" --case transom --depth 0.05
 expect_error "--start-gap must be in" --case transom --start-gap 0
 expect_error "--start-gap applies to the towed tank" --case transom --tank channel --start-gap 1
 expect_error "takes no --start-gap" --case dam_break --start-gap 1
-expect_error "--ahead-gap must be in" --case transom --ahead-gap 0
+expect_error "--ahead-gap must be in" --case transom --ahead-gap -1
 expect_error "--ahead-gap applies to the towed tank" --case transom --tank channel --ahead-gap 1
 expect_error "takes no --ahead-gap" --case dam_break --ahead-gap 1
 expect_error "--tank: must be one of channel, towed, got .open." --case transom --tank open

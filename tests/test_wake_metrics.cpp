@@ -298,6 +298,19 @@ TEST(Transom, FarWallEchoOfTheSurge) {
     // A ramp delays the bow, so the echo comes back later.
     p.rampTime = 5.0;
     EXPECT_GT(transomLayout(p).echoTime, roomier.echoTime);
+    // --ahead-gap 0: the tank just long enough that the echo is back at the run's end, within one dx
+    // of tank (2 dx / (c + U) of time), with a ramp, at either Froude number and depth.
+    for (double froude : {2.0, 2.5})
+        for (double depth : {1.0 / 3.0, 2.0 / 3.0}) {
+            TransomParams q;
+            q.froude = froude;
+            q.depthOverLambda0 = depth;
+            q.aheadGap = 0.0;
+            const TransomLayout E = transomLayout(q);
+            const double slack = 2.0 * E.dx / (std::sqrt(E.g * E.depth) + E.U);
+            EXPECT_GE(E.echoTime, E.endTime) << froude << " " << depth;
+            EXPECT_LT(E.echoTime, E.endTime + slack) << froude << " " << depth;
+        }
     p.tank = Tank::Channel;
     EXPECT_TRUE(std::isinf(transomLayout(p).echoTime));
 }

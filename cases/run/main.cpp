@@ -92,7 +92,8 @@ int main(int argc, char** argv) {
                    "Transom, towed tank: the room ahead of the bow at the run's end [lambda0]; the surge the "
                    "body's drag sends ahead comes back from the far wall, and the run's note says when it "
                    "reaches the water the probe measures ahead of the bow (cases/transom/README.md, \"The "
-                   "developed wake\"); default 1/2");
+                   "developed wake\"); 0 sizes the tank so that the echo comes back there just at the run's "
+                   "end; default 1/2");
     app.add_option("--tank", o.tank,
                    "Transom: towed (the body towed through a closed tank of still water; its drag pushes a "
                    "surge ahead of it, so it meets a lower Froude number) or channel (the body at rest in "

@@ -190,7 +190,16 @@ TransomLayout transomLayout(const TransomParams& p) {
     }
     L.transomStart = snapToLattice(p.startGap * L.lambda0, L.dx);
     const double bowAtEnd = L.transomX(L.endTime) + p.bodyLength * L.T;
-    L.tankLength = snapToLattice(bowAtEnd + p.aheadGap * L.lambda0, L.dx);
+    if (p.aheadGap > 0.0) {
+        L.tankLength = snapToLattice(bowAtEnd + p.aheadGap * L.lambda0, L.dx);
+    } else {
+        // Just long enough that the echo is back at kEchoAhead ahead of the bow at the run's end: the
+        // wave leaving the bow's start runs c t_end to the wall and back, 2 wall - bowStart - point.
+        const double bowStart = L.transomX(0.0) + p.bodyLength * L.T;
+        const double point = bowAtEnd + TransomLayout::kEchoAhead * L.T;
+        const double wall = 0.5 * (point + bowStart + std::sqrt(L.g * L.depth) * L.endTime);
+        L.tankLength = std::ceil(wall / L.dx - 1e-9) * L.dx; // on the lattice, not short of it
+    }
     L.echoTime = farWallEchoTime(L, p.bodyLength * L.T, TransomLayout::kEchoAhead * L.T);
     return L;
 }
@@ -272,7 +281,7 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     if (o.aheadGap && p.tank == Tank::Channel)
         throw std::invalid_argument("--ahead-gap applies to the towed tank (the channel's inflow is "
                                     "a fixed distance ahead of the bow)");
-    p.aheadGap = checkedOption(o.aheadGap, "--ahead-gap", 0.1, 20.0, p.aheadGap, "lambda0");
+    p.aheadGap = checkedOption(o.aheadGap, "--ahead-gap", 0.0, 20.0, p.aheadGap, "lambda0");
     // The paper's dx is that of its 480,000 particles in the towed tank, in either tank.
     TransomParams towed = p;
     towed.tank = Tank::Towed;
