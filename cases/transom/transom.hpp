@@ -35,16 +35,15 @@ struct TransomParams {
     double startGap = 0.25;              // initial transom distance from the back wall / lambda0
     double developLengths = 6.0;         // travel after the ramp before the window / lambda0 (wake 3 lambda0)
     double windowLengths = 0.0;          // travel during the averaging window / lambda0; 0: windowLengthsOf
-    double aheadGap =
-        0.5; // towed: room ahead of the bow at the end / lambda0; 0: the echo's (echoTime = end)
-    double wakeLengths = 3.0;    // stations from xi = 0 to this / lambda0
-    double stationSpacing = 0.5; // station spacing / T
-    double sampleInterval = 0.5; // eta sampling interval [T / U]
-    double outputInterval = 2.5; // frame interval [T / U]
-    double c0Factor = 10.0;      // c0 / U [-]
-    double alpha = 0.01;         // artificial viscosity [-] (Re_eff 185 at T/dx = 3; README.md here)
-    double wallRepulsion = 1.0;  // Monaghan's wall repulsion strength D / (g T) [-]
-    double shifting = 0.08;      // particle shifting coefficient A [-], 0 = off (cases/transom/README.md)
+    double aheadGap = 0.5;               // towed: bow to far wall at the end / lambda0; 0: echo-free
+    double wakeLengths = 3.0;            // stations from xi = 0 to this / lambda0
+    double stationSpacing = 0.5;         // station spacing / T
+    double sampleInterval = 0.5;         // eta sampling interval [T / U]
+    double outputInterval = 2.5;         // frame interval [T / U]
+    double c0Factor = 10.0;              // c0 / U [-]
+    double alpha = 0.01;                 // artificial viscosity [-] (Re_eff 185 at T/dx = 3; README.md here)
+    double wallRepulsion = 1.0;          // Monaghan's wall repulsion strength D / (g T) [-]
+    double shifting = 0.08; // particle shifting coefficient A [-], 0 = off (cases/transom/README.md)
     double shiftingMaxPressure = 1.0; // only fluid below this pressure is shifted / (rho0 g T) [-]
     double boundaryViscosity = 0.0;   // factor on alpha against walls and body [-]: 0 = free-slip walls
     Tank tank = Tank::Towed;          // towed through a closed tank, or at rest in an open channel
