@@ -1,6 +1,6 @@
 # The transom stern: the case, its probe, the wake metrics and the free-surface, face-wetting,
 # bottom-contact and bottom-pressure rules.
-add_library(sph_transom transom.cpp transom_probe.cpp free_surface.cpp face_wetting.cpp bottom_contact.cpp
+add_library(sph_transom transom.cpp transom_layout.cpp transom_probe.cpp free_surface.cpp face_wetting.cpp bottom_contact.cpp
   bottom_pressure.cpp wake_metrics.cpp window_statistics.cpp rewindow.cpp upstream_state.cpp)
 target_link_libraries(sph_transom PUBLIC sph_case_api)
 

@@ -1,0 +1,122 @@
+// The transom case's sizes and times (the tank, the window, the far wall's echo) and the body's outline.
+#include "cases/transom/transom.hpp"
+
+#include "cases/geometry.hpp"
+#include "cases/transom/wake_metrics.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace sph::cases {
+namespace {
+
+double rampDistance(double U, double tRamp, double t) {
+    if (t >= tRamp) return U * (t - 0.5 * tRamp);
+    return 0.5 * U * (t - tRamp / M_PI * std::sin(M_PI * t / tRamp));
+}
+
+} // namespace
+
+double TransomLayout::transomX(double t) const {
+    return channel ? transomStart : transomStart + rampDistance(U, rampTime, std::max(t, 0.0));
+}
+
+double TransomLayout::bodySpeed(double t) const {
+    return rampedVelocity(Vec(U, 0.0), rampTime, t).x();
+}
+
+double windowLengthsOf(const TransomParams& p) {
+    if (p.windowLengths > 0.0) return p.windowLengths;
+    return p.froude < 2.25 ? 3.0 : 2.0;
+}
+
+TransomLayout transomLayout(const TransomParams& p) {
+    TransomLayout L;
+    L.T = p.draft;
+    L.U = p.froude * std::sqrt(L.g * L.T);
+    L.dx = L.T / p.resolution;
+    L.lambda0 = 2.0 * M_PI * L.U * L.U / L.g;
+    L.depth = snapToLattice(p.depthOverLambda0 * L.lambda0, L.dx);
+    L.lambdaDepth = finiteDepthWavelength(L.lambda0, L.depth);
+    L.rampTime = p.rampTime * L.T / L.U;
+    L.windowStart = L.rampTime + p.developLengths * L.lambda0 / L.U;
+    L.endTime = L.windowStart + windowLengthsOf(p) * L.lambda0 / L.U;
+    L.channel = p.tank == Tank::Channel;
+    if (L.channel) {
+        L.bufferWidth = kWallLayers * L.dx; // the kernel's support, 2.6 dx
+        L.dampingEnd = snapToLattice(p.dampingLengths * L.lambda0, L.dx);
+        L.transomStart = snapToLattice(L.dampingEnd + (p.wakeLengths + 0.25) * L.lambda0, L.dx);
+        L.tankLength = snapToLattice(L.transomStart + (p.bodyLength + p.channelAhead) * L.T, L.dx);
+        L.echoTime = farWallEchoTime(L, p.bodyLength * L.T, TransomLayout::kEchoAhead * L.T); // none
+        return L;
+    }
+    L.transomStart = snapToLattice(p.startGap * L.lambda0, L.dx);
+    const double bowAtEnd = L.transomX(L.endTime) + p.bodyLength * L.T;
+    if (p.aheadGap > 0.0) {
+        L.tankLength = snapToLattice(bowAtEnd + p.aheadGap * L.lambda0, L.dx);
+    } else {
+        // Just long enough that the echo is back at kEchoAhead ahead of the bow at the run's end: the
+        // wave leaving the bow's start runs c t_end to the wall and back, 2 wall - bowStart - point.
+        const double bowStart = L.transomX(0.0) + p.bodyLength * L.T;
+        const double point = bowAtEnd + TransomLayout::kEchoAhead * L.T;
+        const double wall = 0.5 * (point + bowStart + std::sqrt(L.g * L.depth) * L.endTime);
+        L.tankLength = std::ceil(wall / L.dx - 1e-9) * L.dx; // on the lattice, not short of it
+    }
+    L.echoTime = farWallEchoTime(L, p.bodyLength * L.T, TransomLayout::kEchoAhead * L.T);
+    return L;
+}
+
+double farWallEchoTime(const TransomLayout& L, double bodyLength, double ahead) {
+    if (L.channel) return std::numeric_limits<double>::infinity();
+    const double c = std::sqrt(L.g * L.depth);
+    const double bowStart = L.transomX(0.0) + bodyLength;
+    const double wallTime = (L.tankLength - bowStart) / c;
+    // The echo's distance ahead of the point falls monotonically (both move towards each other).
+    auto gap = [&](double t) {
+        return L.tankLength - c * (t - wallTime) - (L.transomX(t) + bodyLength + ahead);
+    };
+    double lo = wallTime, hi = 2.0 * wallTime + 1.0;
+    if (gap(lo) <= 0.0) return lo;
+    while (gap(hi) > 0.0) hi *= 2.0;
+    for (int i = 0; i < 100; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (gap(mid) > 0.0 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+bool insideTransomBody(const TransomParams& p, double T, double xRel, double y, double inset) {
+    const double length = p.bodyLength * T;
+    if (xRel < inset || xRel > length - inset || y > p.freeboard * T - inset) return false;
+    const double bowStart = length - p.bowLength * T;
+    const double bottom =
+        xRel <= bowStart ? -T : -T + (1.0 + p.bowTop) * T * (xRel - bowStart) / (p.bowLength * T);
+    // Inset measured vertically on the sloped part: close enough for a slope of 1:3.
+    return y > bottom + inset;
+}
+
+bool deepInsideTransomBody(const TransomParams& p, const TransomLayout& L, const Vec& r, double t) {
+    return insideTransomBody(p, L.T, r.x() - L.transomX(t), r.y(), 0.5 * L.dx);
+}
+
+double effectiveReynoldsNumber(double U, double T, double h, double alpha, double c0) {
+    return 8.0 * U * T / (alpha * h * c0);
+}
+
+double transomFluidArea(const TransomParams& p) {
+    TransomParams unit = p;
+    unit.draft = 1.0;
+    unit.resolution = 1e6; // no snapping
+    const TransomLayout L = transomLayout(unit);
+    const double submerged = (p.bodyLength - p.bowLength) + 0.5 * p.bowLength / (1.0 + p.bowTop);
+    return L.tankLength * L.depth - submerged;
+}
+
+void shapeBow(TransomParams& p) {
+    const BowShape s = bowShapeOf(p.bow);
+    p.bodyLength = s.bodyLength;
+    p.bowLength = s.bowLength;
+    p.bowTop = s.bowTop;
+}
+
+} // namespace sph::cases
