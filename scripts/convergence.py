@@ -8,12 +8,13 @@ tank and physics; the runs differ in resolution only. For every metric the scrip
 stdout, and one CSV row per metric with --csv):
 - its value at each resolution, with the spread of the window's two halves (|first - second|, each
   half recomputed from the run's eta.csv by sph_transom_window) as its statistical error;
-- for the three finest resolutions, if their refinement ratio is constant: Roache's grid convergence
-  index with the safety factor 1.25 of ITTC 7.5-03-01-01 (three grids). R = e21 / e32 with e21 = f1 - f2
-  and e32 = f2 - f3 (1 the finest); "unchanged at the two finest" when e21 = 0; monotonic convergence
-  when 0 < R < 1, then the observed order
-  p = ln(e32 / e21) / ln r, the extrapolated value f1 + e21 / (r^p - 1) and GCI = 1.25 |e21 / f1| /
-  (r^p - 1). Otherwise it says "oscillating" (R < 0) or "diverging" (R >= 1), and gives no GCI. A change
+- for the three finest resolutions: Roache's grid convergence index with the safety factor 1.25 of
+  ITTC 7.5-03-01-01 (three grids). R = e21 / e32 with e21 = f1 - f2 and e32 = f2 - f3 (1 the finest),
+  r21 = h2 / h1 and r32 = h3 / h2 the refinement ratios; "unchanged at the two finest" when e21 = 0;
+  monotonic convergence when R > 0 and the observed order p > 0: p = ln(e32 / e21) / ln r at a constant
+  ratio (0 < R < 1), else Celik et al.'s (2008) fixed point for unequal ratios; then the extrapolated
+  value f1 + e21 / (r21^p - 1) and GCI = 1.25 |e21 / f1| / (r21^p - 1). Otherwise it says "oscillating"
+  (R < 0) or "diverging" (the changes do not shrink), and gives no GCI. A change
   e21 smaller than the finest run's halves' spread is marked: the resolution's effect is then within
   the window's chance.
 """
@@ -62,8 +63,28 @@ def halves(tool, run):
     return rows[0], rows[1]
 
 
-def gci(f1, f2, f3, r):
-    """Roache's GCI of the finest of three grids at ratio r: (verdict, p, extrapolated, GCI [-])."""
+def observed_order(e21, e32, r21, r32):
+    """The observed order p of three grids from e32 / e21 > 0 at the ratios r21 (finest pair) and r32:
+    ln(e32 / e21) / ln r at a constant ratio, else the fixed point of p = (ln(e32 / e21) + q(p)) / ln r21,
+    q(p) = ln((r21^p - 1) / (r32^p - 1)) (Celik et al. 2008, J. Fluids Eng. 130, 078001, monotonic
+    case). None when p <= 0 (the changes do not shrink) or the iteration does not settle."""
+    p = math.log(e32 / e21) / math.log(r21)
+    if abs(r21 - r32) < 1e-9 * r21:
+        return p if p > 0.0 else None
+    for _ in range(500):
+        if p <= 0.0:
+            return None
+        nxt = (math.log(e32 / e21) + math.log((r21 ** p - 1.0) / (r32 ** p - 1.0))) / math.log(r21)
+        if abs(nxt - p) < 1e-12 * max(1.0, abs(p)):
+            return nxt if nxt > 0.0 else None
+        p = nxt
+    return None
+
+
+def gci(f1, f2, f3, r21, r32=None):
+    """Roache's GCI of the finest of three grids (1 the finest) at the refinement ratios r21 = h2 / h1
+    and r32 = h3 / h2 (r32 = r21 if not given): (verdict, p, extrapolated, GCI [-])."""
+    r32 = r21 if r32 is None else r32
     e21, e32 = f1 - f2, f2 - f3
     if e21 == 0.0:
         return "unchanged at the two finest", None, None, None
@@ -72,11 +93,11 @@ def gci(f1, f2, f3, r):
     R = e21 / e32
     if R <= 0.0:
         return "oscillating", None, None, None
-    if R >= 1.0:
+    p = observed_order(e21, e32, r21, r32)
+    if p is None:
         return "diverging", None, None, None
-    p = math.log(1.0 / R) / math.log(r)
-    extrapolated = f1 + e21 / (r ** p - 1.0)
-    index = 1.25 * abs(e21 / f1) / (r ** p - 1.0) if f1 != 0.0 else float("inf")
+    extrapolated = f1 + e21 / (r21 ** p - 1.0)
+    index = 1.25 * abs(e21 / f1) / (r21 ** p - 1.0) if f1 != 0.0 else float("inf")
     return "monotonic", p, extrapolated, index
 
 
@@ -96,15 +117,12 @@ def main():
     if len(froudes) != 1:
         sys.exit("convergence.py: the runs are of different Froude numbers: %s" % sorted(froudes))
     res = [x[0] for x in runs]
-    ratio = None
-    if len(runs) >= 3:
-        r1, r2 = res[-1] / res[-2], res[-2] / res[-3]
-        if abs(r1 - r2) < 1e-6 * r1:
-            ratio = r1
+    ratios = (res[-1] / res[-2], res[-2] / res[-3]) if len(runs) >= 3 else None
     head = ["metric"] + ["T/dx %g (halves' spread)" % x for x in res] + ["convergence", "order p",
                                                                         "extrapolated", "GCI fine"]
     print("Fn_T = %g, resolutions %s%s" % (froudes.pop(), ", ".join("%g" % x for x in res),
-                                            ", ratio %g" % ratio if ratio else " (no constant ratio: no GCI)"))
+                                            ", the finest three's ratios %.4g and %.4g" % ratios
+                                            if ratios else " (fewer than three: no GCI)"))
     print("| " + " | ".join(head) + " |")
     print("|" + " --- |" * len(head))
     rows = []
@@ -118,8 +136,8 @@ def main():
                 spreads.append(float("nan"))
         cells = ["%.3g (%.2g)" % (v, s) for v, s in zip(values, spreads)]
         verdict, p, ext, index = ("", None, None, None)
-        if ratio and not any(math.isnan(v) for v in values[-3:]):
-            verdict, p, ext, index = gci(values[-1], values[-2], values[-3], ratio)
+        if ratios and not any(math.isnan(v) for v in values[-3:]):
+            verdict, p, ext, index = gci(values[-1], values[-2], values[-3], *ratios)
             if abs(values[-1] - values[-2]) < spreads[-1]:
                 verdict += ", change within the halves' spread"
         print("| " + " | ".join([label] + cells + [verdict, "%.2f" % p if p is not None else "",
