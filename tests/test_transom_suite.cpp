@@ -29,7 +29,7 @@ TEST(Validation, TransomAtTwoParticlesPerDraft) {
 // wake has developed: cases/transom/README.md, "The wet transom needs the resolution"), in the layout of
 // that study: the ramp bow, a ramp of 20 T/U, the transom 2 lambda0 from the back wall, 4 lambda0 of
 // travel before the window; Fn_T = 0.7 (4 lambda0 of window, water 1.6 lambda0 = 5 T deep) and 1.5
-// (3 lambda0, the default depth lambda0/3 = 4.7 T), about 6 minutes of one thread.
+// (3 lambda0, lambda0/3 = 4.7 T deep, the default depth until 2026-12-20), about 6 minutes of one thread.
 // Bounds: the transom wet at Fn_T = 0.7 at least half the time (the LES of Peltonen et al. 2021 is wet at
 // 1.75, and steady dry-transom flow exists only above about 2.2, Vanden-Broeck 1980: a transom at 0.7 is
 // wet), and drier at 1.5 beyond the window's error (the regime's order, the same sources; the model's
@@ -38,9 +38,8 @@ TEST(Validation, TransomAtTwoParticlesPerDraft) {
 // by 1e-7 flipped (1.5's halves 0.86 and 1.00 against 2.25's 1.00 and 0.87): at T/dx = 3 both faces are
 // dry once the wake has developed, and that order held on the young wake's chance (tests/README.md).
 TEST(Validation, TransomWetToDryAtFourAndAHalfParticlesPerDraft) {
-    const double defaultDepth = sph::cases::TransomParams{}.depthOverLambda0; // lambda0/3
     const sph::test::TransomRun wet = sph::test::runWetTransomPoint(0.7, 4.5, 1.6, 4.0, 2.0);
-    const sph::test::TransomRun drier = sph::test::runWetTransomPoint(1.5, 4.5, defaultDepth, 3.0, 2.0);
+    const sph::test::TransomRun drier = sph::test::runWetTransomPoint(1.5, 4.5, 1.0 / 3.0, 3.0, 2.0);
     ASSERT_TRUE(wet.stopped.empty()) << wet.stopped;
     EXPECT_LT(wet.results.dryFraction, 0.5);
     sph::test::expectDrierBeyondTheWindowsError(wet, drier);

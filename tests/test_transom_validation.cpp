@@ -86,7 +86,7 @@ TEST(TransomValidation, WetTransomAndRegimeOrderAtSixParticlesPerDraft) {
     const auto [wet, drier] = sideBySide(
         [&] { return sph::test::runWetTransomPoint(1.0, 6.0, 0.8, 6.0, startGap); },
         [&] {
-            return sph::test::runWetTransomPoint(1.5, 6.0, TransomParams{}.depthOverLambda0, 4.0, startGap);
+            return sph::test::runWetTransomPoint(1.5, 6.0, 1.0 / 3.0, 4.0, startGap); // the study's depth
         });
     ASSERT_TRUE(wet.stopped.empty()) << wet.stopped;
     EXPECT_LT(wet.results.dryFraction, 0.5);

@@ -109,7 +109,7 @@ TEST(Transom, LayoutLeavesRoomForTheWakeAndTheBody) {
     EXPECT_NEAR(L.lambda0 / L.T, 2 * M_PI * 2.5 * 2.5, 1e-9); // 39.27
     // At the window start the body has travelled 6 lambda0 after the ramp: wake of 3 lambda0.
     EXPECT_GE(L.transomX(L.windowStart) - L.transomStart, 6.0 * L.lambda0);
-    // The bow stops at least half a wavelength before the far wall.
+    // The bow stops half a wavelength before the far wall.
     EXPECT_LE(L.transomX(L.endTime) + p.bodyLength * L.T, L.tankLength - 0.5 * L.lambda0 + L.dx);
     EXPECT_GE(L.depth, L.lambda0 / 3.0 - L.dx);
     // The body: the transom face and the sloped bow.
@@ -133,6 +133,7 @@ TEST(Transom, BodySurfaceHasNoHoles) {
             p.froude = 2.0;
             p.resolution = resolution;
             p.bow = bow;
+            p.tank = Tank::Towed; // the hull is Body there (Wall in the channel), the outline the same
             shapeBow(p);
             const CaseSetup setup = makeTransomSetup(p, RunOverrides{}, "transom");
             const TransomLayout L = transomLayout(p);
@@ -175,7 +176,7 @@ TEST(Transom, BodySurfaceHasNoHoles) {
 
 // The transom's walls hold suction (extrapolated pressure, no floor) with Monaghan's repulsion of
 // strength g T, free slip (no artificial viscosity against them), with particle shifting (A = 0.08) of
-// the fluid below rho0 g T and alpha 0.01, at every resolution, the paper's (about its 480,000
+// the fluid below rho0 g T and alpha 0.01, at every resolution, the paper's (the dx of its 480,000
 // particles) included; the options override them.
 TEST(Transom, WallsAndShiftingAtEveryResolution) {
     TransomParams p;
@@ -183,8 +184,23 @@ TEST(Transom, WallsAndShiftingAtEveryResolution) {
     p.draft = 2.0;
     RunOverrides paper;
     paper.paperResolution = true;
+    TransomParams deep = p;
+    deep.tank = Tank::Channel;
+    deep.depthOverLambda0 = 2.0 / 3.0;
+    const CaseSetup inDeepChannel = makeTransomSetup(deep, paper, "transom_fn2.5");
     const CaseSetup setup = makeTransomSetup(p, paper, "transom_fn2.5");
-    EXPECT_NEAR(setup.particles.size(), 480000, 0.05 * 480000);
+    // The paper's dx is that of its 480,000 particles in the towed tank of its size (the default: lambda0
+    // / 3 deep, 6 lambda0 of travel and the window, half a lambda0 ahead of the bow at the end), in any
+    // other tank too (here the channel, 2 lambda0 / 3 deep).
+    TransomParams papers = p;
+    papers.tank = Tank::Towed;
+    papers.depthOverLambda0 = 1.0 / 3.0;
+    papers.developLengths = 6.0;
+    papers.aheadGap = 0.5;
+    const CaseSetup inPapersTank = makeTransomSetup(papers, paper, "transom_fn2.5");
+    EXPECT_NEAR(inPapersTank.particles.size(), 480000, 0.05 * 480000);
+    EXPECT_DOUBLE_EQ(setup.settings.dx, inPapersTank.settings.dx);
+    EXPECT_DOUBLE_EQ(inDeepChannel.settings.dx, inPapersTank.settings.dx);
     p.resolution = 2.0;
     const CaseSetup coarse = makeTransomSetup(p, RunOverrides{}, "transom_fn2.5");
     for (const CaseSetup* s : {&setup, &coarse}) {
@@ -287,6 +303,7 @@ TEST(Transom, WindowIsLongerBelowFroude225) {
 // sqrt(g d) and a wall reflects them). More room ahead delays it by 2 / (c + U) per metre of room.
 TEST(Transom, FarWallEchoOfTheSurge) {
     TransomParams p;
+    p.tank = Tank::Towed;
     p.rampTime = 0.0;
     const TransomLayout L = transomLayout(p);
     const double c = std::sqrt(L.g * L.depth), a = TransomLayout::kEchoAhead * L.T;
@@ -303,6 +320,7 @@ TEST(Transom, FarWallEchoOfTheSurge) {
     for (double froude : {2.0, 2.5})
         for (double depth : {1.0 / 3.0, 2.0 / 3.0}) {
             TransomParams q;
+            q.tank = Tank::Towed;
             q.froude = froude;
             q.depthOverLambda0 = depth;
             q.aheadGap = 0.0;

@@ -144,12 +144,15 @@ inline void expectTheBodyMeetsItsFroudeNumber(const TransomRun& run, double frou
     EXPECT_NEAR(r.effectiveFroude, froude, 0.05 * froude);
 }
 
-// A run in the layout of cases/transom/README.md, "The wet transom needs the resolution": the ramp bow,
-// a ramp of 20 T/U, 4 lambda0 of travel before a window of windowLengths; Fn_T = froude at T/dx =
-// resolution, the water depthOverLambda0 deep, the transom startGap lambda0 from the back wall; one thread.
+// A run in the layout of cases/transom/README.md, "The wet transom needs the resolution": the towed tank
+// with half a lambda0 ahead of the bow at the end, the ramp bow, a ramp of 20 T/U, 4 lambda0 of travel
+// before a window of windowLengths; Fn_T = froude at T/dx = resolution, the water depthOverLambda0 deep,
+// the transom startGap lambda0 from the back wall; one thread.
 inline TransomRun runWetTransomPoint(double froude, double resolution, double depthOverLambda0,
                                      double windowLengths, double startGap) {
     cases::TransomParams p;
+    p.tank = cases::Tank::Towed;
+    p.aheadGap = 0.5; // the study's tank (the default until 2026-12-20)
     p.froude = froude;
     p.resolution = resolution;
     p.bow = cases::Bow::Ramp;

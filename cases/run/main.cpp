@@ -62,9 +62,11 @@ int main(int argc, char** argv) {
     app.add_flag("--list-cases", listCases, "List the cases with a one-line description and exit");
     app.add_option("--output", output, "Output folder (default: ./<case>)");
     std::string resolution;
-    app.add_option("--resolution", resolution,
-                   "Particles across the case's reference length (see the case list) [-], or 'paper' for the "
-                   "transom (about 480,000 particles); default: the case's");
+    app.add_option(
+        "--resolution", resolution,
+        "Particles across the case's reference length (see the case list) [-], or 'paper' for the "
+        "transom (its dx: that of its 480,000 particles in its towed tank, about 10 across the draft); "
+        "default: the case's");
     app.add_option("--froude", o.froude,
                    "Transom: draft Froude number Fn_T = U / sqrt(g T) [-]; default 2.5");
     app.add_option("--draft", o.draft, "Transom: draft T [m]; default 1");
@@ -80,8 +82,10 @@ int main(int argc, char** argv) {
                    "(towed: the developed wake behind the transom is about half of it, and the tank grows "
                    "with it); default 6 towed, 4 in the channel");
     app.add_option("--depth", o.depth,
-                   "Transom: the water's depth [lambda0]; a deeper tank lowers the surge the body's drag "
-                   "pushes ahead of it (cases/transom/README.md) at proportionally more particles; "
+                   "Transom: the water's depth [lambda0]; at 1/3 the tank is transcritical (U / sqrt(g d) = "
+                   "0.69) and the surge ahead of the bow grows through the run; a deeper one holds less "
+                   "water ahead of the bow at proportionally more particles, and compresses the deep water "
+                   "by g d / c0^2 (4.2% at 2/3 with c0 = 10 U; cases/transom/README.md, \"The tank\"); "
                    "default 1/3");
     app.add_option(
         "--start-gap", o.startGap,
@@ -95,10 +99,12 @@ int main(int argc, char** argv) {
                    "developed wake\"); 0 sizes the tank so that the echo comes back there just at the run's "
                    "end; default 1/2");
     app.add_option("--tank", o.tank,
-                   "Transom: towed (the body towed through a closed tank of still water; its drag pushes a "
-                   "surge ahead of it, so it meets a lower Froude number) or channel (the body at rest in "
-                   "an open channel whose inflow fixes the water's level and speed; no surge, a shorter "
-                   "tank); default towed")
+                   "Transom: channel (the body at rest in an open channel: the water enters at the still "
+                   "level and speed through an inflow that lets long waves out, and leaves through a damping "
+                   "zone and an outflow; the body's drag holds the water ahead of it a little above the "
+                   "still level, its afflux) or towed (the body towed through a closed tank of still "
+                   "water; the surge its drag pushes ahead runs to the far wall and back, and the tank "
+                   "grows with the travel); default towed")
         ->transform(sph::cases::choiceOf(sph::cases::tanksByName()));
     app.add_option("--bow", o.bow,
                    "Transom: the bow's shape: stem (the bottom rises at 1:3 over 3 T to the still waterline, "

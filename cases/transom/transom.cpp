@@ -174,9 +174,15 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
         throw std::invalid_argument("--ahead-gap applies to the towed tank (the channel's inflow is "
                                     "a fixed distance ahead of the bow)");
     p.aheadGap = checkedOption(o.aheadGap, "--ahead-gap", 0.0, 20.0, p.aheadGap, "lambda0");
-    // The paper's dx is that of its 480,000 particles in the towed tank, in either tank.
+    // The paper's dx is that of its 480,000 particles in the towed tank of its size (the default tank:
+    // lambda0 / 3 deep, 6 lambda0 of travel and the window, half a lambda0 ahead of the bow at the end;
+    // about the paper's 260 T x 20 T at Fn_T = 2.5), in any tank and at any travel.
     TransomParams towed = p;
     towed.tank = Tank::Towed;
+    towed.depthOverLambda0 = 1.0 / 3.0;
+    towed.developLengths = TransomParams{}.developLengths;
+    towed.aheadGap = 0.5;
+    towed.windowLengths = 0.0;
     p.resolution = o.paperResolution ? std::sqrt(kPaperParticles / transomFluidArea(towed))
                                      : resolvedResolution(o, p.resolution);
     const TransomLayout L = transomLayout(p);
@@ -269,7 +275,7 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
 namespace {
 
 CaseInfo transomInfo(const std::string& name, const std::string& description, double froude) {
-    CaseInfo info{name, description, "particles across the draft T, or 'paper' (about 480,000 particles)",
+    CaseInfo info{name, description, "particles across the draft T, or 'paper' (the paper's dx, about T/10)",
                   [name, froude](const RunOverrides& o) {
                       TransomParams p;
                       p.froude = froude;
