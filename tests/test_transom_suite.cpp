@@ -29,7 +29,7 @@ TEST(Validation, TransomAtTwoParticlesPerDraft) {
 // wake has developed: cases/transom/README.md, "The wet transom needs the resolution"), in the layout of
 // that study: the ramp bow, a ramp of 20 T/U, the transom 2 lambda0 from the back wall, 4 lambda0 of
 // travel before the window; Fn_T = 0.7 (4 lambda0 of window, water 1.6 lambda0 = 5 T deep) and 1.5
-// (3 lambda0, lambda0/3 = 4.7 T deep, the default depth until 2026-12-20), about 6 minutes of one thread.
+// (3 lambda0, lambda0/3 = 4.7 T deep, the default depth), about 6 minutes of one thread.
 // Bounds: the transom wet at Fn_T = 0.7 at least half the time (the LES of Peltonen et al. 2021 is wet at
 // 1.75, and steady dry-transom flow exists only above about 2.2, Vanden-Broeck 1980: a transom at 0.7 is
 // wet), and drier at 1.5 beyond the window's error (the regime's order, the same sources; the model's

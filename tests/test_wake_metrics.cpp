@@ -184,23 +184,18 @@ TEST(Transom, WallsAndShiftingAtEveryResolution) {
     p.draft = 2.0;
     RunOverrides paper;
     paper.paperResolution = true;
-    TransomParams deep = p;
-    deep.tank = Tank::Channel;
-    deep.depthOverLambda0 = 2.0 / 3.0;
-    const CaseSetup inDeepChannel = makeTransomSetup(deep, paper, "transom_fn2.5");
     const CaseSetup setup = makeTransomSetup(p, paper, "transom_fn2.5");
     // The paper's dx is that of its 480,000 particles in the towed tank of its size (the default: lambda0
     // / 3 deep, 6 lambda0 of travel and the window, half a lambda0 ahead of the bow at the end), in any
-    // other tank too (here the channel, 2 lambda0 / 3 deep).
-    TransomParams papers = p;
-    papers.tank = Tank::Towed;
-    papers.depthOverLambda0 = 1.0 / 3.0;
-    papers.developLengths = 6.0;
-    papers.aheadGap = 0.5;
-    const CaseSetup inPapersTank = makeTransomSetup(papers, paper, "transom_fn2.5");
-    EXPECT_NEAR(inPapersTank.particles.size(), 480000, 0.05 * 480000);
-    EXPECT_DOUBLE_EQ(setup.settings.dx, inPapersTank.settings.dx);
-    EXPECT_DOUBLE_EQ(inDeepChannel.settings.dx, inPapersTank.settings.dx);
+    // other tank or travel too (here the channel, 2 lambda0 / 3 deep, and a shorter towed travel).
+    EXPECT_NEAR(setup.particles.size(), 480000, 0.05 * 480000);
+    TransomParams deep = p;
+    deep.tank = Tank::Channel;
+    deep.depthOverLambda0 = 2.0 / 3.0;
+    TransomParams shorter = p;
+    shorter.developLengths = 3.0;
+    EXPECT_DOUBLE_EQ(makeTransomSetup(deep, paper, "transom_fn2.5").settings.dx, setup.settings.dx);
+    EXPECT_DOUBLE_EQ(makeTransomSetup(shorter, paper, "transom_fn2.5").settings.dx, setup.settings.dx);
     p.resolution = 2.0;
     const CaseSetup coarse = makeTransomSetup(p, RunOverrides{}, "transom_fn2.5");
     for (const CaseSetup* s : {&setup, &coarse}) {

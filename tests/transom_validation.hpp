@@ -152,7 +152,7 @@ inline TransomRun runWetTransomPoint(double froude, double resolution, double de
                                      double windowLengths, double startGap) {
     cases::TransomParams p;
     p.tank = cases::Tank::Towed;
-    p.aheadGap = 0.5; // the study's tank (the default until 2026-12-20)
+    p.aheadGap = 0.5; // the study's tank (the default's)
     p.froude = froude;
     p.resolution = resolution;
     p.bow = cases::Bow::Ramp;
