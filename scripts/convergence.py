@@ -68,11 +68,14 @@ def observed_order(e21, e32, r21, r32):
     ln(e32 / e21) / ln r at a constant ratio, else the fixed point of p = (ln(e32 / e21) + q(p)) / ln r21,
     q(p) = ln((r21^p - 1) / (r32^p - 1)) (Celik et al. 2008, J. Fluids Eng. 130, 078001, monotonic
     case). None when p <= 0 (the changes do not shrink) or the iteration does not settle."""
-    p = math.log(e32 / e21) / math.log(r21)
     if abs(r21 - r32) < 1e-9 * r21:
+        p = math.log(e32 / e21) / math.log(r21)
         return p if p > 0.0 else None
+    # Seeded at p = 1, not at the constant-ratio estimate: when r32 < r21 a converging series can have
+    # e32 < e21, whose constant-ratio estimate is negative.
+    p = 1.0
     for _ in range(500):
-        if p <= 0.0:
+        if p <= 1e-9:
             return None
         nxt = (math.log(e32 / e21) + math.log((r21 ** p - 1.0) / (r32 ** p - 1.0))) / math.log(r21)
         if abs(nxt - p) < 1e-12 * max(1.0, abs(p)):

@@ -2,8 +2,8 @@
 """Checks scripts/convergence.py's grid convergence index against series whose answers are known:
 f(h) = 1 + h^2 at h = 1, 2/3, 4/9 (ratio 1.5) converges at order 2 to 1, and its GCI is
 1.25 |e21 / f1| / (r^2 - 1) by Roache's definition; at the transom's T/dx = 3, 4.5, 6 (unequal ratios 1.5
-and 4/3) f(h) = 1 + h^p converges at order p to 1 for p = 0.5, 1.3 and 3 (Celik et al. 2008's fixed point
-recovers the exact order); a series that turns back is oscillating and one whose changes grow is
+and 4/3) f(h) = 1 + h^p converges at order p to 1 for p = 0.5, 1.3 and 3, and at T/dx = 3, 4, 6 (the
+finer ratio the larger) for p = 0.5 and 2 (Celik et al. 2008's fixed point recovers the exact order); a series that turns back is oscillating and one whose changes grow is
 diverging, neither with a GCI."""
 import math
 import os
@@ -36,6 +36,11 @@ for order in (0.5, 1.3, 3.0):
            "1 + h^%g at T/dx 3, 4.5, 6: order %r, extrapolated %r" % (order, p, extrapolated))
     expected = 1.25 * abs((f1 - f2) / f1) / ((6.0 / 4.5) ** order - 1.0)
     expect(abs(index - expected) < 1e-9, "its GCI is %.6f (%r)" % (expected, index))
+for order in (0.5, 2.0):  # T/dx 3, 4, 6: the finer step the larger (r21 1.5, r32 4/3), e32 < e21 at 0.5
+    f3, f2, f1 = (1.0 + (1.0 / n) ** order for n in (3.0, 4.0, 6.0))
+    verdict, p, extrapolated, index = convergence.gci(f1, f2, f3, 6.0 / 4.0, 4.0 / 3.0)
+    expect(verdict == "monotonic" and p is not None and abs(p - order) < 1e-9,
+           "1 + h^%g at T/dx 3, 4, 6: %s, order %r" % (order, verdict, p))
 f3, f2, f1 = (1.0 + (1.0 / n) ** -0.5 for n in (3.0, 4.5, 6.0))
 expect(convergence.gci(f1, f2, f3, 6.0 / 4.5, 4.5 / 3.0)[0] == "diverging",
        "1 + h^-0.5 at unequal ratios diverges")

@@ -180,7 +180,7 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     TransomParams towed = p;
     towed.tank = Tank::Towed;
     towed.depthOverLambda0 = 1.0 / 3.0;
-    towed.developLengths = TransomParams{}.developLengths;
+    towed.developLengths = 6.0;
     towed.aheadGap = 0.5;
     towed.windowLengths = 0.0;
     p.resolution = o.paperResolution ? std::sqrt(kPaperParticles / transomFluidArea(towed))
