@@ -42,6 +42,8 @@ void checkCaseOptions(const CaseInfo& info, const RunOverrides& o) {
         throw std::invalid_argument("case '" + info.name + "' takes no --ahead-gap");
     if (o.tank && !info.takesWindow) throw std::invalid_argument("case '" + info.name + "' takes no --tank");
     if (o.bow && !info.takesWindow) throw std::invalid_argument("case '" + info.name + "' takes no --bow");
+    if (o.holdStream && !info.takesWindow)
+        throw std::invalid_argument("case '" + info.name + "' takes no --hold-stream");
     if (o.paperResolution && !info.hasPaperResolution)
         throw std::invalid_argument("case '" + info.name + "' has no paper resolution");
 }

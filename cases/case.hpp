@@ -89,6 +89,7 @@ struct RunOverrides {
     std::optional<double> aheadGap;            // transom, towed: bow to far wall at the end [lambda0]
     std::optional<Tank> tank;                  // transom: towed tank or open channel
     std::optional<Bow> bow;                    // transom: the bow's shape
+    std::optional<bool> holdStream;            // transom, channel: the water ahead held at U
 };
 
 // Something a case records while it runs (front position, wave cuts, ...), in CSV in the output folder.

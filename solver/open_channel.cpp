@@ -1,4 +1,4 @@
-// The open channel's exchange of particles at its ends, its damping zone and its frame force
+// The open channel's exchange of particles at its ends, its damping zone, its stream and its frame force
 // (solver/open_channel.hpp).
 #include "solver/open_channel.hpp"
 
@@ -10,19 +10,10 @@ namespace sph {
 
 namespace {
 
-// The water's mean level over [x0, x1) above the undisturbed depth: the fluid particles' area (dx^2
-// each) weighted by sin^2 across the zone (whose integral is (x1 - x0) / 2), in index order, so the sum
-// is the same at any thread count.
-Real levelOver(const ParticleSet& ps, Real x0, Real x1, Real dx, Real depth) {
-    const Real length = x1 - x0;
-    Real area = 0.0;
-    for (int a = 0; a < ps.size(); ++a) {
-        const Real x = ps.r[a].x();
-        if (!ps.isFluid(a) || x < x0 || x >= x1) continue;
-        const Real s = std::sin(M_PI * (x - x0) / length);
-        area += s * s;
-    }
-    return area * dx * dx / (0.5 * length) - depth;
+// The unit vector along u, or zero.
+Vec directionOf(const Vec& u) {
+    const Real speed = u.norm();
+    return speed > 0.0 ? Vec(u / speed) : Vec(Vec::Zero());
 }
 
 // The stream's velocity u plus sqrt(g / d) eta along it.
@@ -35,25 +26,56 @@ Vec withLongWave(const Vec& u, Real gravity, Real depth, Real eta) {
 } // namespace
 
 Real OpenChannel::outflowLevel(const ParticleSet& ps) const {
-    return levelOver(ps, outflowX, dampingEnd, dx, depth);
+    return zoneWater(ps, outflowX, dampingEnd, dx, depth, Vec::Zero()).level;
 }
 
 Real OpenChannel::inflowLevel(const ParticleSet& ps) const {
-    return inflowZone > 0.0 ? levelOver(ps, inflowX - inflowZone, inflowX, dx, depth) : 0.0;
+    return inflowZone > 0.0 ? zoneWater(ps, inflowX - inflowZone, inflowX, dx, depth, Vec::Zero()).level
+                            : 0.0;
+}
+
+Vec OpenChannel::streamVelocity(Real t) const {
+    const Vec u = stream.velocity(t);
+    if (hold.speed <= 0.0) return u;
+    const Real correction = correction_ + correctionRate_ * (t - correctionTime_);
+    return u + correction * directionOf(stream.velocity(hold.start));
+}
+
+Vec OpenChannel::frameForce(Real t) const {
+    if (hold.speed <= 0.0) return stream.acceleration(t);
+    return stream.acceleration(t) + correctionRate_ * directionOf(stream.velocity(hold.start));
 }
 
 Vec OpenChannel::outflowVelocity(Real t) const {
-    return withLongWave(stream.velocity(t), gravity, depth, outflowLevel_);
+    return withLongWave(streamVelocity(t), gravity, depth, outflowLevel_);
 }
 
 Vec OpenChannel::inflowVelocity(Real t) const {
-    return withLongWave(stream.velocity(t), gravity, depth, -inflowLevel_);
+    return withLongWave(streamVelocity(t), gravity, depth, -inflowLevel_);
+}
+
+void OpenChannel::finishStep(Real t) {
+    correction_ += correctionRate_ * (t - correctionTime_);
+    correctionTime_ = t;
+    correctionRate_ = 0.0;
+}
+
+void OpenChannel::resumeStream(Real correction, Real t) {
+    correction_ = correction;
+    correctionTime_ = t;
+    correctionRate_ = 0.0;
 }
 
 void OpenChannel::exchange(ParticleSet& ps, Real t) {
     const int n = ps.size();
     outflowLevel_ = outflowLevel(ps);
     inflowLevel_ = inflowLevel(ps);
+    correctionTime_ = t;
+    correctionRate_ = 0.0;
+    if (hold.speed > 0.0 && t >= hold.start) {
+        const Vec along = directionOf(stream.velocity(hold.start));
+        correctionRate_ = streamHoldRate(hold, zoneWater(ps, hold.from, hold.to, dx, depth, along));
+    }
     const Vec u = outflowVelocity(t);
     const Real middle = 0.5 * (inflowX + outflowX); // inflow buffer upstream of it, outflow downstream
     std::vector<int> keep;
@@ -106,14 +128,17 @@ void OpenChannel::exchange(ParticleSet& ps, Real t) {
     }
 }
 
-void OpenChannel::applyBufferVelocity(ParticleSet& ps, Real t) const {
+void OpenChannel::applyBoundaryVelocity(ParticleSet& ps, Real t) const {
     const Vec in = inflowVelocity(t);
     const Vec out = outflowVelocity(t);
+    const Vec belt = streamVelocity(t);
     const Real middle = 0.5 * (inflowX + outflowX);
     const int n = ps.size();
 #pragma omp parallel for schedule(static)
-    for (int a = 0; a < n; ++a)
+    for (int a = 0; a < n; ++a) {
         if (ps.type[a] == ParticleType::Buffer) ps.v[a] = ps.r[a].x() > middle ? in : out;
+        if (ps.type[a] == ParticleType::Body) ps.v[a] = belt;
+    }
 }
 
 void OpenChannel::damp(ParticleSet& ps, Real t, Real dt) const {

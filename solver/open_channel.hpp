@@ -22,20 +22,25 @@
 //   inflowX (the same condition for a long wave running upstream). A fixed inflow velocity holds in the
 //   water that a body's drag pushes ahead of it, as the towed tank's far wall does (cases/transom/
 //   README.md); the buffer's own particles stay at the still level.
-// - The bottom's particles (type Body, moved by the case's PrescribedMotion at the stream's velocity) are
-//   a belt: one that passes beltStart moves forward by beltLength.
+// - The bottom's particles (type Body, moved at the stream's velocity) are a belt: one that passes
+//   beltStart moves forward by beltLength.
 // - The frame is the body's: while the stream speeds up, the fluid feels the frame's force d stream / dt.
+// - With a stream hold (solver/stream_hold.hpp) the stream's speed is the prescribed one plus a correction
+//   that the hold moves at a rate measured at each step's start, so that the water passes the body at the
+//   hold's speed; the correction is the channel's one state besides the particles (a checkpoint stores
+//   it: streamCorrection, resumeStream).
 // Particles are dropped and added in index order at the start of a step, so a run is the same at any
 // thread count, and a checkpoint (which stores the particles) resumes it exactly.
 #pragma once
 
 #include "solver/boundary_motion.hpp"
 #include "solver/particles.hpp"
+#include "solver/stream_hold.hpp"
 
 namespace sph {
 
 struct OpenChannel {
-    PrescribedMotion stream; // velocity of the undisturbed water in this frame, and of the belt [m/s]
+    PrescribedMotion stream; // prescribed velocity of the undisturbed water in this frame [m/s]
     Real inflowX = 0.0;      // upstream end of the fluid [m]
     Real outflowX = 0.0;     // downstream end of the fluid [m]
     Real bufferWidth = 0.0;  // W, a whole number of dx, at least the kernel's support [m]
@@ -48,15 +53,22 @@ struct OpenChannel {
     Real dx = 0.0;           // the particles' spacing: a fluid particle stands for dx^2 of water [m]
     Real inflowZone = 0.0;   // length of the zone [inflowX - it, inflowX] whose level the inflow answers;
                              // 0: the inflow's velocity is the stream's [m]
+    StreamHold hold;         // the speed the water passes the body at; speed 0: none
 
-    // The frame's force per unit mass at time t: d stream / dt [m/s^2].
-    Vec frameForce(Real t) const { return stream.acceleration(t); }
+    // The undisturbed water's velocity at t, in this frame, and the belt's: the prescribed stream plus
+    // the hold's correction along it [m/s].
+    Vec streamVelocity(Real t) const;
+    // The frame's force per unit mass at time t: d streamVelocity / dt [m/s^2].
+    Vec frameForce(Real t) const;
     // Measures the outflow and inflow levels; inflow buffer particles that crossed inflowX become fluid (and
     // their copies W upstream, buffer); fluid that crossed outflowX becomes outflow buffer at the outflow's
     // velocity; buffer particles past outflowX - W are dropped; belt particles past beltStart move forward.
     void exchange(ParticleSet& ps, Real t);
-    // Sets the inflow buffer's velocity to inflowVelocity(t), the outflow buffer's to outflowVelocity(t).
-    void applyBufferVelocity(ParticleSet& ps, Real t) const;
+    // Sets the inflow buffer's velocity to inflowVelocity(t), the outflow buffer's to outflowVelocity(t),
+    // the belt's to streamVelocity(t).
+    void applyBoundaryVelocity(ParticleSet& ps, Real t) const;
+    // Moves the hold's correction on to the step's end t (after exchange at its start).
+    void finishStep(Real t);
     // Relaxes the fluid's velocity toward outflowVelocity(t) over the damping zone for a step of dt.
     void damp(ParticleSet& ps, Real t, Real dt) const;
     // The water's mean level over the damping zone above the undisturbed one [m]: the fluid particles'
@@ -68,10 +80,17 @@ struct OpenChannel {
     Vec outflowVelocity(Real t) const;
     // The stream's velocity at t less sqrt(g / d) times the latest exchange's inflow level, along it.
     Vec inflowVelocity(Real t) const;
+    // The hold's correction of the stream's speed along it at the last step's end [m/s].
+    Real streamCorrection() const { return correction_; }
+    // Takes a checkpoint's correction back at its time t.
+    void resumeStream(Real correction, Real t);
 
   private:
     Real outflowLevel_ = 0.0; // measured at the start of each step, by exchange()
     Real inflowLevel_ = 0.0;  // the same
+    Real correction_ = 0.0;   // the hold's correction at correctionTime_ [m/s]
+    Real correctionTime_ = 0.0;
+    Real correctionRate_ = 0.0; // d correction / dt over the step, measured by exchange() [m/s^2]
 };
 
 } // namespace sph

@@ -69,14 +69,17 @@ void Simulation::ensureGrid() {
 void Simulation::updateDerived(Real t) {
     const PhaseTimer timer(profile_.derived);
     if (motion_) applyBodyVelocity(*motion_, t, ps_);
-    if (channel_) channel_->applyBufferVelocity(ps_, t);
+    if (channel_) channel_->applyBoundaryVelocity(ps_, t);
     applyEquationOfState(settings_.eos, ps_);
 }
 
 void Simulation::evaluateRates(Real t) {
     params_.gravity = gravityAt(t);
     params_.hydrostatic = settings_.eos.rho0 / (settings_.eos.c0 * settings_.eos.c0) * params_.gravity;
-    const Vec bodyAcceleration = motion_ ? motion_->acceleration(t) : Vec::Zero();
+    // The moving boundary's acceleration: the body's, or the channel's belt's, which runs with the stream.
+    const Vec bodyAcceleration = motion_    ? motion_->acceleration(t)
+                                 : channel_ ? channel_->frameForce(t)
+                                            : Vec::Zero();
     if (settings_.boundary == BoundaryModel::PressureExtrapolation) {
         const PhaseTimer timer(profile_.wallPressure);
         const Real pMin = settings_.boundaryDensityFloor ? 0.0 : -std::numeric_limits<Real>::infinity();
@@ -148,6 +151,7 @@ void Simulation::step() {
     if (channel_) {
         const PhaseTimer timer(profile_.integration);
         channel_->damp(ps_, time_ + dt, dt);
+        channel_->finishStep(time_ + dt);
     }
     if (settings_.shifting > 0.0) {
         ensureGrid();

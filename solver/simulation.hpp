@@ -40,13 +40,14 @@ class Simulation {
     // rebuilt inside the step only when particles have moved more than half the skin.
     // In an open channel (solver/open_channel.hpp) particles enter and leave at the step's start, buffer
     // particles move at the inflow's or outflow's velocity with their density fixed, and the damping zone
-    // relaxes the fluid's velocity after the corrector.
+    // relaxes the fluid's velocity after the corrector; the belt (the Body particles) runs with the stream.
     void step();
 
     const ParticleSet& particles() const { return ps_; }
     ParticleSet& particles() { return ps_; }
     const SolverSettings& settings() const { return settings_; }
     const CubicSplineKernel& kernel() const { return kernel_; }
+    const std::optional<OpenChannel>& channel() const { return channel_; }
     const neighbors::CellGrid& grid() const { return grid_; }
     Real time() const { return time_; }
     Real lastDt() const { return dt_; }

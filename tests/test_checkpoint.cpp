@@ -124,9 +124,17 @@ TEST(Checkpoint, ResumedTransomRunWritesTheSameFilesAsOneRunThrough) {
 // In the open channel particles enter and leave on both sides of the checkpoint: the stream starts at
 // once, and a column of the inflow's enters (and one of the outflow's leaves) about every 56 steps, the
 // first between steps 22 and 36 (the frames' counts of fluid and buffer particles), the next after 80.
+// The stream hold asks 5% more of the water than it has, so that the stream's correction moves on both
+// sides of the checkpoint too.
 TEST(Checkpoint, ResumedChannelRunWritesTheSameFilesAsOneRunThrough) {
     expectResumeReproducesTheRun(
-        "channel", [] { return shortTransom(0.02, cases::Tank::Channel); }, 45);
+        "channel",
+        [] {
+            cases::CaseSetup setup = shortTransom(0.02, cases::Tank::Channel);
+            setup.channel->hold.speed *= 1.05;
+            return setup;
+        },
+        45);
 }
 
 // Particles are the same at any thread count, so a run may be resumed at another one.

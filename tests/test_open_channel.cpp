@@ -1,6 +1,6 @@
 // Unit tests of the open channel (solver/open_channel.hpp): the exchange of particles at its ends, a
 // uniform stream through an empty channel (exact: it stays uniform, at its level, speed and hydrostatic
-// pressure), and the same particles at 1 and 2 threads.
+// pressure, also when a stream hold speeds it up), and the same particles at 1 and 2 threads.
 #include "cases/geometry.hpp"
 #include "solver/open_channel.hpp"
 #include "solver/simulation.hpp"
@@ -57,12 +57,16 @@ struct ChannelCase {
         for (int a = 0; a < particles.size(); ++a) particles.id[a] = a;
     }
 
-    Simulation simulation() const { return Simulation(particles, settings, channel.stream, {}, channel); }
+    Simulation simulation() const { return Simulation(particles, settings, std::nullopt, {}, channel); }
 };
 
+// With a stream hold asking 1.1 U of the water over [1.5, 3.5) from t = 0, so that it moves the stream
+// from the first step on.
 ParticleSet runChannel(int threads, int steps) {
     omp_set_num_threads(threads);
-    Simulation sim = ChannelCase().simulation();
+    ChannelCase c;
+    c.channel.hold = StreamHold{1.1 * c.U, 1.5, 3.5, 0.2, 0.0};
+    Simulation sim = c.simulation();
     for (int k = 0; k < steps; ++k) sim.step();
     return sim.particles();
 }
@@ -145,7 +149,7 @@ TEST(OpenChannel, InflowAnswersTheLevelOverItsZone) {
     c.channel.exchange(raised, 1.0);
     const Real expected = -c.U + std::sqrt(9.81 / c.depth) * c.dx;
     EXPECT_NEAR(c.channel.inflowVelocity(1.0).x(), expected, 1e-3);
-    c.channel.applyBufferVelocity(raised, 1.0);
+    c.channel.applyBoundaryVelocity(raised, 1.0);
     for (int a = 0; a < raised.size(); ++a) {
         if (raised.type[a] == ParticleType::Buffer && raised.r[a].x() > c.length) {
             EXPECT_NEAR(raised.v[a].x(), expected, 1e-3);
@@ -159,13 +163,17 @@ TEST(OpenChannel, InflowAnswersTheLevelOverItsZone) {
 
 namespace {
 
-void expectUniformStreamKeepsItsLevelSpeedAndPressure(Real inflowZone) {
+// With heldSpeed > 0 a stream hold over [1.5, 3.5) m asks the water there to pass at heldSpeed U (time
+// constant 0.2 s from the ramp's end): the stream speeds up to it and stays uniform.
+void expectUniformStreamKeepsItsLevelSpeedAndPressure(Real inflowZone, Real heldSpeed = 0.0) {
     // Exact: the stream stays uniform, at the still level, the speed U and hydrostatic pressure.
     // Tolerances (proposed, VALIDATION.md section 1's): pressure and speed within 3%, the RMS vertical
     // speed within 3% of U (the particles' own noise; one particle may reach about 5%), the level within
     // one dx, and the fluid's particles within 3% of the start's.
     ChannelCase c;
     c.channel.inflowZone = inflowZone;
+    const Real speed = heldSpeed > 0.0 ? heldSpeed * c.U : c.U;
+    if (heldSpeed > 0.0) c.channel.hold = StreamHold{speed, 1.5, 3.5, 0.2, c.rampTime};
     Simulation sim = c.simulation();
     int fluidAtStart = 0;
     for (int a = 0; a < c.particles.size(); ++a) fluidAtStart += c.particles.isFluid(a);
@@ -195,7 +203,8 @@ void expectUniformStreamKeepsItsLevelSpeedAndPressure(Real inflowZone) {
     }
     ASSERT_GT(inside, 0);
     EXPECT_GT(entered, 0.5 * c.depth / c.dx * 2.0 / c.dx) << "the inflow fed the channel";
-    EXPECT_NEAR(vx / inside, -c.U, 0.03 * c.U);
+    EXPECT_NEAR(vx / inside, -speed, 0.03 * speed);
+    EXPECT_NEAR(sim.channel()->streamCorrection(), speed - c.U, 0.03 * speed);
     EXPECT_LT(std::sqrt(vy2 / inside), 0.03 * c.U);
     for (Real y : top) EXPECT_NEAR(y, -0.5 * c.dx, c.dx);
     ASSERT_GT(bottomCount, 0);
@@ -215,6 +224,11 @@ TEST(OpenChannel, UniformStreamKeepsItsLevelSpeedAndPressure) {
 // stream).
 TEST(OpenChannel, UniformStreamKeepsItsLevelWithTheInflowLettingWavesOut) {
     expectUniformStreamKeepsItsLevelSpeedAndPressure(1.0);
+}
+
+// The stream held so that the water passes at 1.1 U: it speeds up by 0.1 U and stays uniform.
+TEST(OpenChannel, HeldStreamSpeedsUpToTheSpeedAskedAndStaysUniform) {
+    expectUniformStreamKeepsItsLevelSpeedAndPressure(1.0, 1.1);
 }
 
 TEST(OpenChannel, OneAndTwoThreadsGiveBitwiseIdenticalParticles) {

@@ -112,6 +112,12 @@ int main(int argc, char** argv) {
                    "the bottom at Fn_T 2.5) or ramp (the same slope over 7.5 T to 1.5 T above the water, the "
                    "body 15 T long; no cavities, less surge: cases/transom/README.md); default ramp")
         ->transform(sph::cases::choiceOf(sph::cases::bowsByName()));
+    app.add_option("--hold-stream", o.holdStream,
+                   "Transom, channel: on: after the ramp the stream's speed is set, with a time constant of "
+                   "10 T/U, so that the water 10-30 T ahead of the bow passes the body at U (the body's drag "
+                   "raises and slows the water ahead of it, the afflux); off: the stream keeps the speed U, "
+                   "and the water meets the body slower; default on")
+        ->transform(sph::cases::choiceOf(sph::onOffByName()));
     app.add_option("--end-time", o.endTime, "Simulated time to run [s]; default: the case's");
     app.add_option("--output-interval", o.outputInterval,
                    "Simulated time between frames [s]; default: the case's");

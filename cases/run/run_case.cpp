@@ -288,6 +288,8 @@ RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std
     const io::OutputLock lock(outputDir); // held until the run ends; a second run into outputDir is refused
     ResumedRun resumed;
     RunOutputs outputs = openOutputs(setup, outputDir, config, control.resume, resumed);
+    if (control.resume && setup.channel)
+        setup.channel->resumeStream(resumed.streamCorrection, resumed.clock.time);
     Simulation sim(control.resume ? std::move(resumed.particles) : std::move(setup.particles), setup.settings,
                    setup.motion, resumed.clock, setup.channel);
     logStart(log, setup, sim, outputDir, control.resume ? &resumed.loop : nullptr);

@@ -47,6 +47,8 @@ void writeCheckpoint(const std::filesystem::path& file, const std::string& confi
     out.put(clock.time);
     out.put(clock.dt);
     out.put(clock.steps);
+    out.put(std::string("stream"));
+    out.put(sim.channel() ? sim.channel()->streamCorrection() : Real(0.0));
     out.put(loop);
     out.put(frames.frameTimes());
     out.put(diagnostics.bytes());
@@ -73,6 +75,8 @@ ResumedRun readCheckpoint(io::CheckpointReader& in, const std::string& config) {
     run.clock.time = in.get<Real>();
     run.clock.dt = in.get<Real>();
     run.clock.steps = in.get<long>();
+    in.expect("stream");
+    run.streamCorrection = in.get<Real>();
     run.loop = in.get<LoopState>();
     in.get(run.frameTimes);
     run.diagnosticsBytes = in.get<std::uintmax_t>();

@@ -26,14 +26,15 @@ struct LoopState {
 struct ResumedRun {
     ParticleSet particles;
     SimulationClock clock;
+    Real streamCorrection = 0.0; // an open channel's Froude hold's (solver/open_channel.hpp) [m/s]
     LoopState loop;
     std::vector<double> frameTimes;
     std::uintmax_t diagnosticsBytes = 0;
 };
 
 // Writes outputDir/checkpoint.bin (through a temporary and a rename): the effective configuration, the
-// particles' state fields, the clock, the loop state, the frames so far, the size of diagnostics.csv
-// and each probe's section.
+// particles' state fields, the clock, an open channel's stream correction (0 without one), the loop
+// state, the frames so far, the size of diagnostics.csv and each probe's section.
 void writeCheckpoint(const std::filesystem::path& file, const std::string& config, const Simulation& sim,
                      const LoopState& loop, const io::FrameSeries& frames, io::CsvWriter& diagnostics,
                      const std::vector<std::unique_ptr<Probe>>& probes);

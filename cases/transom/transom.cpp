@@ -137,8 +137,17 @@ void addOpenChannel(CaseSetup& setup, const TransomParams& p, const TransomLayou
     // The inflow lets out the long wave the body's drag sends upstream, answering the level over one
     // depth of water downstream of it (long waves are many depths long).
     c.inflowZone = L.depth;
-    setup.motion = c.stream; // the belt
-    setup.channel = c;
+    if (p.holdStream) {
+        // The water the probe measures ahead of the bow (transom_probe.hpp), from the ramp's end on.
+        const double bow = L.transomStart + p.bodyLength * L.T;
+        c.hold.speed = L.U;
+        c.hold.from = bow + TransomProbe::kUpstreamFrom * L.T;
+        c.hold.to = std::min(bow + TransomProbe::kUpstreamTo * L.T,
+                             L.tankLength - TransomProbe::kUpstreamWallGap * L.T);
+        c.hold.timeConstant = p.holdTime * L.T / L.U;
+        c.hold.start = L.rampTime;
+    }
+    setup.channel = c; // it runs the belt too
     // The speed in the tank's frame, for the render (the simulation's velocities are the body's frame's).
     setup.extraFields.push_back({"TankSpeed", [L](const ParticleSet& ps, double t, float* out) {
                                      const Vec frame(L.frameSpeed(t), 0.0);
@@ -170,6 +179,10 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
         throw std::invalid_argument(
             "--start-gap applies to the towed tank (the channel places its body itself)");
     p.startGap = checkedOption(o.startGap, "--start-gap", 0.05, 10.0, p.startGap, "lambda0");
+    if (o.holdStream && p.tank != Tank::Channel)
+        throw std::invalid_argument("--hold-stream applies to the open channel (the towed body's speed is "
+                                    "prescribed)");
+    if (o.holdStream) p.holdStream = *o.holdStream;
     if (o.aheadGap && p.tank == Tank::Channel)
         throw std::invalid_argument("--ahead-gap applies to the towed tank (the channel's inflow is "
                                     "a fixed distance ahead of the bow)");
@@ -250,6 +263,7 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
         setup.configKeys.emplace_back("ahead-gap", p.aheadGap);
     }
     setup.configWords.emplace_back("tank", toString(p.tank));
+    if (p.tank == Tank::Channel) setup.configWords.emplace_back("hold-stream", p.holdStream ? "on" : "off");
     setup.configWords.emplace_back("bow", toString(p.bow));
 
     std::ostringstream note;
@@ -262,6 +276,11 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
          << "), freeboard " << p.freeboard << " T; " << (L.channel ? "open channel " : "towing tank ")
          << L.tankLength / L.T << " T x depth " << L.depth / L.T << " T; ramp " << p.rampTime
          << " T/U; window " << L.windowStart << "-" << L.endTime << " s";
+    if (L.channel && p.holdStream)
+        note << "; the stream's speed held from " << L.rampTime << " s so that the water "
+             << TransomProbe::kUpstreamFrom << "-" << TransomProbe::kUpstreamTo
+             << " T ahead of the bow passes "
+             << "the body at U (time constant " << p.holdTime << " T/U)";
     if (!L.channel)
         note << "; the surge's echo from the far wall " << TransomLayout::kEchoAhead
              << " T ahead of the bow at " << L.echoTime << " s"

@@ -57,6 +57,10 @@ struct TransomParams {
     // Channel: the default travel before the window / lambda0 (the wake's water has passed the body: the
     // stations reach 3 lambda0).
     double channelDevelopLengths = 4.0;
+    // Channel: after the ramp the stream's speed is set so that the water 10-30 T ahead of the bow passes
+    // the body at U (solver/stream_hold.hpp): the afflux would otherwise slow it.
+    bool holdStream = true;
+    double holdTime = 10.0; // channel: the hold's time constant [T / U]
 };
 
 // Sizes and times derived from the parameters, in SI units.

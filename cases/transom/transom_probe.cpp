@@ -188,6 +188,9 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
     const double dragScale = sim.settings().eos.rho0 * layout_.g * T * T; // rho g T^2 [N/m]
     const double pressureScale = sim.settings().eos.rho0 * layout_.g * T; // rho g T [Pa]
     r.effectiveFroude = effectiveFroude(layout_.U, T, layout_.g, r.upstream);
+    // The speed of the water far ahead relative to the body at the end: the channel's stream (held at the
+    // Froude number met, or U), the towed body's U.
+    const double endSpeed = sim.channel() ? sim.channel()->streamVelocity(sim.time()).norm() : layout_.U;
 
     io::CsvWriter profile(dir_ / "profile.csv",
                           {"xi_m", "xi_over_T", "xi_over_lambda0", "mean_eta_over_T", "rms_eta_over_T"});
@@ -223,6 +226,7 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
         {"upstream_level_over_T", r.upstream.level / T},
         {"upstream_speed_over_U", r.upstream.speed / layout_.U},
         {"effective_froude", r.effectiveFroude},
+        {"end_stream_speed_over_U", endSpeed / layout_.U},
         {"drag_over_rho_g_T2", r.meanDrag / dragScale},
         {"bottom_pressure_over_rho_g_T", r.bottomPressureMean / pressureScale},
         {"bottom_pressure_std_over_rho_g_T", r.bottomPressureStd / pressureScale},
@@ -261,7 +265,11 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
             << " T\n"
             << "  ahead of the bow (" << kUpstreamFrom << "-" << kUpstreamTo << " T): the water's level "
             << r.upstream.level / T << " T, its speed " << r.upstream.speed / layout_.U
-            << " U: the body meets Fn_T = (U - u) / sqrt(g (T + level)) = " << r.effectiveFroude << "\n"
+            << " U: the body meets Fn_T = (U - u) / sqrt(g (T + level)) = " << r.effectiveFroude
+            << (sim.channel()
+                    ? "; the channel's stream at the end " + shortNumber(endSpeed / layout_.U) + " U"
+                    : std::string())
+            << "\n"
             << "  the body's drag (mean over the window) " << r.meanDrag / dragScale << " rho g T^2; "
             << "the pressure within T under the flat bottom less hydrostatic "
             << r.bottomPressureMean / pressureScale << " rho g T, its standard deviation over the samples "
