@@ -38,12 +38,15 @@ expect_error "--tension-control: must be one of off, on, got .1." --case dam_bre
 expect_error "tensile instability control is built for the artificial viscosity" --case dam_break --tension-control on --viscosity none
 expect_error "--develop must be in" --case transom --develop 0.1
 expect_error "--depth must be in" --case transom --depth 0.05
-expect_error "--start-gap must be in" --case transom --start-gap 0
+expect_error "--start-gap must be in" --case transom --tank towed --start-gap 0
 expect_error "--start-gap applies to the towed tank" --case transom --tank channel --start-gap 1
 expect_error "takes no --start-gap" --case dam_break --start-gap 1
-expect_error "--ahead-gap must be in" --case transom --ahead-gap -1
+expect_error "--ahead-gap must be in" --case transom --tank towed --ahead-gap -1
 expect_error "--ahead-gap applies to the towed tank" --case transom --tank channel --ahead-gap 1
 expect_error "takes no --ahead-gap" --case dam_break --ahead-gap 1
+expect_error "--hold-stream applies to the open channel" --case transom --tank towed --hold-stream on
+expect_error "--hold-stream: must be one of off, on, got .yes." --case transom --hold-stream yes
+expect_error "takes no --hold-stream" --case dam_break --hold-stream on
 expect_error "--tank: must be one of channel, towed, got .open." --case transom --tank open
 expect_error "takes no --tank" --case dam_break --tank channel
 expect_error "--bow: must be one of ramp, stem, got .round." --case transom --bow round
@@ -69,7 +72,7 @@ fi
 # The transom's own options are part of its config.toml too.
 if (cd "$tmp" && "$exe" --case transom --froude 3 --draft 0.5 --resolution 2 --end-time 0.001 \
         --boundary dynamic --boundary-viscosity 0.5 --boundary-floor on --wall-repulsion 2 --ramp 7.5 --window 1.5 \
-        --tank channel --bow stem --output tr1 >/dev/null &&
+        --tank channel --hold-stream off --bow stem --output tr1 >/dev/null &&
     "$exe" --config tr1/config.toml --output tr2 >/dev/null) &&
     grep -q "^froude = 3$" "$tmp/tr2/config.toml" && grep -q "^draft = 0.5$" "$tmp/tr2/config.toml" &&
     grep -q '^boundary = "dynamic"$' "$tmp/tr2/config.toml" && grep -q "^wall-repulsion = 2$" "$tmp/tr2/config.toml" &&
@@ -77,13 +80,14 @@ if (cd "$tmp" && "$exe" --case transom --froude 3 --draft 0.5 --resolution 2 --e
     grep -q '^boundary-floor = "on"$' "$tmp/tr2/config.toml" && grep -q "^ramp = 7.5$" "$tmp/tr2/config.toml" &&
     grep -q "^window = 1.5$" "$tmp/tr2/config.toml" && grep -q '^tank = "channel"$' "$tmp/tr2/config.toml" &&
     grep -q "^develop = 4$" "$tmp/tr2/config.toml" && grep -q '^bow = "stem"$' "$tmp/tr2/config.toml" &&
+    grep -q '^hold-stream = "off"$' "$tmp/tr2/config.toml" &&
     grep -q "body 10 T long, stem bow" "$tmp/tr2/config.toml"; then
-    echo "ok: transom --froude/--draft/--boundary/--boundary-viscosity/--boundary-floor/--wall-repulsion/--ramp/--window/--tank/--bow rerun from config.toml"
+    echo "ok: transom --froude/--draft/--boundary/--boundary-viscosity/--boundary-floor/--wall-repulsion/--ramp/--window/--tank/--hold-stream/--bow rerun from config.toml"
 else
-    echo "FAIL: transom config.toml lost --froude, --draft, --boundary, --boundary-viscosity, --boundary-floor, --wall-repulsion, --ramp, --window, --tank or --bow"; fail=1
+    echo "FAIL: transom config.toml lost --froude, --draft, --boundary, --boundary-viscosity, --boundary-floor, --wall-repulsion, --ramp, --window, --tank, --hold-stream or --bow"; fail=1
 fi
 # The towed tank's start and ahead gaps are part of its config.toml.
-if (cd "$tmp" && "$exe" --case transom --froude 1 --resolution 2 --end-time 0.001 --start-gap 2 --ahead-gap 3 --output tr5 >/dev/null &&
+if (cd "$tmp" && "$exe" --case transom --froude 1 --resolution 2 --end-time 0.001 --tank towed --start-gap 2 --ahead-gap 3 --output tr5 >/dev/null &&
     "$exe" --config tr5/config.toml --output tr6 >/dev/null) && grep -q "^start-gap = 2$" "$tmp/tr6/config.toml" &&
     grep -q "^ahead-gap = 3$" "$tmp/tr6/config.toml"; then
     echo "ok: transom --start-gap/--ahead-gap rerun from config.toml"

@@ -95,15 +95,46 @@ TEST(Transom, ChannelLayoutHoldsTheWakeAheadOfTheDampingZone) {
         EXPECT_LE(L.transomX(0.0) + (p.bodyLength + TransomProbe::kUpstreamTo) * L.T,
                   L.tankLength - TransomProbe::kUpstreamWallGap * L.T);
         EXPECT_GE(L.bufferWidth, 2.0 * 1.3 * L.dx); // the kernel's support
-        // Shorter than the towed tank of the same run.
+        // Shorter than the towed tank of the same Froude number.
         TransomParams towed = p;
-        towed.tank = Tank::Towed;
+        setTank(towed, Tank::Towed);
         EXPECT_LT(L.tankLength, 0.75 * transomLayout(towed).tankLength) << froude;
     }
 }
 
+// The default tank is the open channel 0.4 lambda0 deep with 4 lambda0 of travel before the window and
+// the stream held at U over the probe's water ahead of the bow; --tank towed gives the towed tank's own
+// depth (lambda0 / 3) and travel (6 lambda0), and --depth and --develop still refine either.
+TEST(Transom, DefaultTankIsTheHeldChannelAndTowedKeepsItsOwnSizes) {
+    const CaseSetup channel = makeTransomSetup(TransomParams{}, RunOverrides{}, "transom_fn2.5");
+    const TransomLayout L = transomLayout(TransomParams{});
+    ASSERT_TRUE(channel.channel.has_value());
+    EXPECT_TRUE(L.channel);
+    EXPECT_NEAR(L.depth, 0.4 * L.lambda0, L.dx);
+    EXPECT_NEAR(L.windowStart, L.rampTime + 4.0 * L.lambda0 / L.U, 1e-9 * L.windowStart);
+    EXPECT_EQ(channel.channel->hold.speed, L.U);
+    EXPECT_EQ(channel.channel->hold.start, L.rampTime);
+    const double bow = L.transomStart + TransomParams{}.bodyLength * L.T;
+    EXPECT_NEAR(channel.channel->hold.from, bow + TransomProbe::kUpstreamFrom * L.T, 1e-9);
+    EXPECT_NEAR(channel.channel->hold.to, bow + TransomProbe::kUpstreamTo * L.T, 1e-9);
+    RunOverrides towed;
+    towed.tank = Tank::Towed;
+    const CaseSetup tank = makeTransomSetup(TransomParams{}, towed, "transom_fn2.5");
+    EXPECT_FALSE(tank.channel.has_value());
+    TransomParams q;
+    setTank(q, Tank::Towed);
+    const TransomLayout T = transomLayout(q);
+    EXPECT_NEAR(T.depth, T.lambda0 / 3.0, T.dx);
+    EXPECT_NEAR(T.windowStart, T.rampTime + 6.0 * T.lambda0 / T.U, 1e-9 * T.windowStart);
+    EXPECT_EQ(tank.endTime, T.endTime);
+    RunOverrides off;
+    off.holdStream = false;
+    EXPECT_EQ(makeTransomSetup(TransomParams{}, off, "transom_fn2.5").channel->hold.speed, 0.0);
+}
+
 TEST(Transom, LayoutLeavesRoomForTheWakeAndTheBody) {
     TransomParams p;
+    setTank(p, Tank::Towed);
     p.froude = 2.5;
     const TransomLayout L = transomLayout(p);
     EXPECT_NEAR(L.lambda0 / L.T, 2 * M_PI * 2.5 * 2.5, 1e-9); // 39.27
@@ -184,16 +215,18 @@ TEST(Transom, WallsAndShiftingAtEveryResolution) {
     p.draft = 2.0;
     RunOverrides paper;
     paper.paperResolution = true;
-    const CaseSetup setup = makeTransomSetup(p, paper, "transom_fn2.5");
-    // The paper's dx is that of its 480,000 particles in the towed tank of its size (the default: lambda0
-    // / 3 deep, 6 lambda0 of travel and the window, half a lambda0 ahead of the bow at the end), in any
-    // other tank or travel too (here the channel, 2 lambda0 / 3 deep, and a shorter towed travel).
+    TransomParams towed = p;
+    setTank(towed, Tank::Towed);
+    const CaseSetup setup = makeTransomSetup(towed, paper, "transom_fn2.5");
+    // The paper's dx is that of its 480,000 particles in the towed tank of its size (lambda0 / 3 deep, 6
+    // lambda0 of travel and the window, half a lambda0 ahead of the bow at the end), in any other tank or
+    // travel too (here the default channel, one 2 lambda0 / 3 deep, and a shorter towed travel).
     EXPECT_NEAR(setup.particles.size(), 480000, 0.05 * 480000);
     TransomParams deep = p;
-    deep.tank = Tank::Channel;
     deep.depthOverLambda0 = 2.0 / 3.0;
-    TransomParams shorter = p;
+    TransomParams shorter = towed;
     shorter.developLengths = 3.0;
+    EXPECT_DOUBLE_EQ(makeTransomSetup(p, paper, "transom_fn2.5").settings.dx, setup.settings.dx);
     EXPECT_DOUBLE_EQ(makeTransomSetup(deep, paper, "transom_fn2.5").settings.dx, setup.settings.dx);
     EXPECT_DOUBLE_EQ(makeTransomSetup(shorter, paper, "transom_fn2.5").settings.dx, setup.settings.dx);
     p.resolution = 2.0;

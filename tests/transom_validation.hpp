@@ -135,8 +135,11 @@ inline void expectWaterOnTheBottom(const TransomRun& run, bool fullCriteria) {
 // upstream_state.hpp) within 5% of the one it is towed at: the literature's regime boundaries lie 0.4-0.5
 // apart in Fn_T (Peltonen et al. 2021: wet at 1.75, critical at 2.66, dry at 3.17; steady dry flow from
 // about 2.2, Vanden-Broeck 1980), so 5% (0.1-0.125) keeps a run on its side of them. The closed tank's
-// surge fails it today (1.82 and 2.12 for 2 and 2.5 at T/dx = 3 with the ramp bow, 1.73 and 2.12 with the
-// stem, cases/transom/README.md): the long validation checks it, the suite prints it.
+// surge failed it (1.82 and 2.12 for 2 and 2.5 at T/dx = 3 with the ramp bow, 1.73 and 2.12 with the
+// stem); the held channel, the default since 2026-12-21, holds the water's speed ahead at U but not its
+// level, the afflux of the body's drag (0.11-0.14 and 0.15-0.23 T: 1.87-1.89 and 2.25-2.34 over two
+// realisations at T/dx = 3, cases/transom/README.md, "The stream held"), so at 2.5 it fails still: the
+// long validation checks it, the suite prints it.
 inline void expectTheBodyMeetsItsFroudeNumber(const TransomRun& run, double froude) {
     const cases::TransomResults& r = run.results;
     std::cout << "  Froude number met " << r.effectiveFroude << " (towed at " << froude << "), level ahead "

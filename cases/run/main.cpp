@@ -82,11 +82,11 @@ int main(int argc, char** argv) {
                    "(towed: the developed wake behind the transom is about half of it, and the tank grows "
                    "with it); default 6 towed, 4 in the channel");
     app.add_option("--depth", o.depth,
-                   "Transom: the water's depth [lambda0]; at 1/3 the tank is transcritical (U / sqrt(g d) = "
-                   "0.69) and the surge ahead of the bow grows through the run; a deeper one holds less "
-                   "water ahead of the bow at proportionally more particles, and compresses the deep water "
-                   "by g d / c0^2 (4.2% at 2/3 with c0 = 10 U; cases/transom/README.md, \"The tank\"); "
-                   "default 1/3");
+                   "Transom: the water's depth [lambda0]; a deeper one holds less water ahead of the bow "
+                   "(the afflux; towed, the surge) at proportionally more particles, and compresses the "
+                   "deep water by g d / c0^2 (2.5% at 0.4, 4.2% at 2/3 with c0 = 10 U); at 1/3 the towed "
+                   "tank is transcritical (U / sqrt(g d) = 0.69) and its surge grows through the run "
+                   "(cases/transom/README.md, \"The tank\"); default 0.4 in the channel, 1/3 towed");
     app.add_option(
         "--start-gap", o.startGap,
         "Transom, towed tank: the transom face's distance from the back wall at the start "
@@ -100,11 +100,11 @@ int main(int argc, char** argv) {
                    "end; default 1/2");
     app.add_option("--tank", o.tank,
                    "Transom: channel (the body at rest in an open channel: the water enters at the still "
-                   "level and speed through an inflow that lets long waves out, and leaves through a damping "
-                   "zone and an outflow; the body's drag holds the water ahead of it a little above the "
-                   "still level, its afflux) or towed (the body towed through a closed tank of still "
-                   "water; the surge its drag pushes ahead runs to the far wall and back, and the tank "
-                   "grows with the travel); default towed")
+                   "level through an inflow that lets long waves out, its speed held so that it passes the "
+                   "body at U (--hold-stream), and leaves through a damping zone and an outflow; the body's "
+                   "drag holds the water ahead of it a little above the still level, its afflux) or towed "
+                   "(the body towed through a closed tank of still water; the surge its drag pushes ahead "
+                   "runs to the far wall and back, and the tank grows with the travel); default channel")
         ->transform(sph::cases::choiceOf(sph::cases::tanksByName()));
     app.add_option("--bow", o.bow,
                    "Transom: the bow's shape: stem (the bottom rises at 1:3 over 3 T to the still waterline, "

@@ -162,10 +162,7 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     p.froude = checkedOption(o.froude, "--froude", 0.5, 6.0, p.froude);
     if (o.bow) p.bow = *o.bow;
     shapeBow(p);
-    if (o.tank) {
-        p.tank = *o.tank;
-        if (p.tank == Tank::Channel) p.developLengths = p.channelDevelopLengths; // the channel's default
-    }
+    if (o.tank) setTank(p, *o.tank);
     if (o.draft) {
         if (!std::isfinite(*o.draft) || *o.draft <= 0.0 || *o.draft > 100.0)
             throw std::invalid_argument("--draft must be in (0, 100] m, got " + shortNumber(*o.draft));

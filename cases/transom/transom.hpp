@@ -30,13 +30,15 @@ struct TransomParams {
     double bowLength = kRampBow.bowLength; // length of the sloped bow / T: the bottom rises from -T to bowTop
     double bowTop = kRampBow.bowTop; // where the sloped bow meets the vertical stem, above still water / T
     double freeboard = 4.0;          // body top above still water / T (run-up U^2/2g 3.1 T, Fn 2.5)
-    // Water depth / lambda0: at 1/3 the tank is transcritical (U / sqrt(g d) = 0.69) and the surge ahead
-    // of the bow grows through the run; 2/3 is kept from the default by the hydrostatic compression g d /
-    // c0^2 = 4.2% at c0 = 10 U (cases/transom/README.md, "The tank").
-    double depthOverLambda0 = 1.0 / 3.0;
-    double rampTime = 5.0;       // speed ramp (1 - cos) / 2 over this time [T / U]
-    double startGap = 0.25;      // initial transom distance from the back wall / lambda0
-    double developLengths = 6.0; // travel after the ramp before the window / lambda0 (towed: wake 3 lambda0)
+    // Water depth / lambda0 (the tank's default: setTank): the channel's 0.4 (U / sqrt(g d) = 0.63, the
+    // hydrostatic compression g d / c0^2 2.5% at c0 = 10 U; 2/3 would compress it 4.2%), the towed tank's
+    // 1/3 (transcritical, U / sqrt(g d) = 0.69: its surge grows; cases/transom/README.md, "The tank").
+    double depthOverLambda0 = 0.4;
+    double rampTime = 5.0;  // speed ramp (1 - cos) / 2 over this time [T / U]
+    double startGap = 0.25; // initial transom distance from the back wall / lambda0
+    // Travel after the ramp before the window / lambda0 (the tank's default: setTank): the channel's 4 (the
+    // wake's water has passed the body: the stations reach 3 lambda0), the towed tank's 6 (wake 3 lambda0).
+    double developLengths = 4.0;
     double windowLengths = 0.0;  // travel during the averaging window / lambda0; 0: windowLengthsOf
     double aheadGap = 0.5;       // towed: bow to far wall at the end / lambda0; 0: the echo-free tank
     double wakeLengths = 3.0;    // stations from xi = 0 to this / lambda0
@@ -49,14 +51,11 @@ struct TransomParams {
     double shifting = 0.08;      // particle shifting coefficient A [-], 0 = off (cases/transom/README.md)
     double shiftingMaxPressure = 1.0; // only fluid below this pressure is shifted / (rho0 g T) [-]
     double boundaryViscosity = 0.0;   // factor on alpha against walls and body [-]: 0 = free-slip walls
-    Tank tank = Tank::Towed;          // towed through a closed tank, or at rest in an open channel
+    Tank tank = Tank::Channel;        // at rest in an open channel, or towed through a closed tank
     // The open channel (downstream to upstream): outflow buffer, damping zone, the wake's stations and a
     // quarter lambda0, the body, the water ahead of the bow, inflow buffer.
     double dampingLengths = 1.0; // channel: the damping zone / lambda0
     double channelAhead = 36.0;  // channel: from the bow to the inflow / T (the probe's 10-30 T, 3 T clear)
-    // Channel: the default travel before the window / lambda0 (the wake's water has passed the body: the
-    // stations reach 3 lambda0).
-    double channelDevelopLengths = 4.0;
     // Channel: after the ramp the stream's speed is set so that the water 10-30 T ahead of the bow passes
     // the body at U (solver/stream_hold.hpp): the afflux would otherwise slow it.
     bool holdStream = true;
@@ -121,6 +120,9 @@ bool deepInsideTransomBody(const TransomParams& p, const TransomLayout& L, const
 
 // Sets the body's lengths (bodyLength, bowLength, bowTop) for p.bow.
 void shapeBow(TransomParams& p);
+
+// Sets p's tank and that tank's default depth and travel before the window (TransomParams).
+void setTank(TransomParams& p, Tank tank);
 
 struct CaseSetup;
 struct RunOverrides;

@@ -119,4 +119,10 @@ void shapeBow(TransomParams& p) {
     p.bowTop = s.bowTop;
 }
 
+void setTank(TransomParams& p, Tank tank) {
+    p.tank = tank;
+    p.depthOverLambda0 = tank == Tank::Channel ? 0.4 : 1.0 / 3.0;
+    p.developLengths = tank == Tank::Channel ? 4.0 : 6.0;
+}
+
 } // namespace sph::cases
