@@ -3,9 +3,9 @@
 # `transom` at Fn_T = 1.5, 1.75, 2, 2.25, 2.5, 2.75 and 3, two side by side on one thread each, and writes
 #   OUT/regime_map.csv   one row per Fn_T: the dry fraction, the mean wetted height / T, a1 / T and
 #                        lambda / lambda0 (each with its window halves), the bottom's wetted share and
-#                        mean gap, the water's level ahead of the bow and the draft Froude number the body
-#                        meets there (the closed tank's surge, cases/transom/README.md), the run's
-#                        particles, steps and wall time
+#                        mean gap, the water's level ahead of the bow and the draft Froude number over T
+#                        + that level (the held channel's afflux, the towed tank's surge:
+#                        cases/transom/README.md), the run's particles, steps and wall time
 #   OUT/regime_map.png   the dry fraction, the mean wetted height, a1 / T and lambda / lambda0 against Fn_T,
 #                        the first two also against the Froude number the body meets
 #

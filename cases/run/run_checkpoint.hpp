@@ -26,7 +26,7 @@ struct LoopState {
 struct ResumedRun {
     ParticleSet particles;
     SimulationClock clock;
-    Real streamCorrection = 0.0; // an open channel's Froude hold's (solver/open_channel.hpp) [m/s]
+    Real streamCorrection = 0.0; // an open channel's stream hold's correction (solver/open_channel.hpp) [m/s]
     LoopState loop;
     std::vector<double> frameTimes;
     std::uintmax_t diagnosticsBytes = 0;

@@ -188,8 +188,8 @@ void TransomProbe::finish(const Simulation& sim, std::ostream& summary) {
     const double dragScale = sim.settings().eos.rho0 * layout_.g * T * T; // rho g T^2 [N/m]
     const double pressureScale = sim.settings().eos.rho0 * layout_.g * T; // rho g T [Pa]
     r.effectiveFroude = effectiveFroude(layout_.U, T, layout_.g, r.upstream);
-    // The speed of the water far ahead relative to the body at the end: the channel's stream (held at the
-    // Froude number met, or U), the towed body's U.
+    // The speed of the water far ahead relative to the body at the end: the channel's stream (held so that
+    // the water ahead of the bow passes at U, or U), the towed body's U.
     const double endSpeed = sim.channel() ? sim.channel()->streamVelocity(sim.time()).norm() : layout_.U;
 
     io::CsvWriter profile(dir_ / "profile.csv",
