@@ -30,7 +30,11 @@ std::pair<TransomRun, TransomRun> sideBySide(First first, Second second) {
 } // namespace
 
 // The bounds of tests/transom_validation.hpp at both Froude numbers, the transom drier at Fn_T = 2.5
-// than at 2, and the Froude number the body meets (fails today: the closed tank's surge).
+// than at 2, and the Froude number the body meets. Its runs are the default runs of README.md (bitwise:
+// the same particles at any thread count); in the held channel (2026-12-21) they pass the bounds and the
+// bottom's check, and fail the other two: the Froude number over T + level, 1.87 and 2.25 (the level
+// ahead, 0.14 and 0.24 T, with the water at U), and the order, dry 98.7% at Fn_T 2 against 98.1% at 2.5
+// (both faces dry at T/dx = 3: "The wet transom needs the resolution"). Towed they failed the first.
 TEST(TransomValidation, Froude2And25AgainstPhysicalBounds) {
     const auto [fn2, fn25] = sideBySide([] { return sph::test::runTransom(2.0, kResolution); },
                                         [] { return sph::test::runTransom(2.5, kResolution); });
