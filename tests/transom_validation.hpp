@@ -138,8 +138,8 @@ inline void expectWaterOnTheBottom(const TransomRun& run, bool fullCriteria) {
 // surge failed it (1.82 and 2.12 for 2 and 2.5 at T/dx = 3 with the ramp bow, 1.73 and 2.12 with the
 // stem); the held channel, the default since 2026-12-21, holds the water's speed ahead at U but not its
 // level, the afflux of the body's drag (0.11-0.14 and 0.15-0.23 T: 1.87-1.89 and 2.25-2.34 over two
-// realisations at T/dx = 3, cases/transom/README.md, "The stream held"), so at 2.5 it fails still: the
-// long validation checks it, the suite prints it.
+// realisations at T/dx = 3, cases/transom/README.md, "The stream held"), so it fails still (the
+// default runs: 1.87, 2.25): the long validation checks it, the suite prints it.
 inline void expectTheBodyMeetsItsFroudeNumber(const TransomRun& run, double froude) {
     const cases::TransomResults& r = run.results;
     std::cout << "  Froude number met " << r.effectiveFroude << " (towed at " << froude << "), level ahead "
