@@ -34,16 +34,20 @@ Real OpenChannel::inflowLevel(const ParticleSet& ps) const {
                             : 0.0;
 }
 
+Vec OpenChannel::holdDirection() const {
+    return directionOf(stream.velocity(hold.start));
+}
+
 Vec OpenChannel::streamVelocity(Real t) const {
     const Vec u = stream.velocity(t);
     if (hold.speed <= 0.0) return u;
     const Real correction = correction_ + correctionRate_ * (t - correctionTime_);
-    return u + correction * directionOf(stream.velocity(hold.start));
+    return u + correction * holdDirection();
 }
 
 Vec OpenChannel::frameForce(Real t) const {
     if (hold.speed <= 0.0) return stream.acceleration(t);
-    return stream.acceleration(t) + correctionRate_ * directionOf(stream.velocity(hold.start));
+    return stream.acceleration(t) + correctionRate_ * holdDirection();
 }
 
 Vec OpenChannel::outflowVelocity(Real t) const {
@@ -73,8 +77,7 @@ void OpenChannel::exchange(ParticleSet& ps, Real t) {
     correctionTime_ = t;
     correctionRate_ = 0.0;
     if (hold.speed > 0.0 && t >= hold.start) {
-        const Vec along = directionOf(stream.velocity(hold.start));
-        correctionRate_ = streamHoldRate(hold, zoneWater(ps, hold.from, hold.to, dx, depth, along));
+        correctionRate_ = streamHoldRate(hold, zoneWater(ps, hold.from, hold.to, dx, depth, holdDirection()));
     }
     const Vec u = outflowVelocity(t);
     const Real middle = 0.5 * (inflowX + outflowX); // inflow buffer upstream of it, outflow downstream

@@ -86,6 +86,9 @@ struct OpenChannel {
     void resumeStream(Real correction, Real t);
 
   private:
+    // The stream's direction once the hold acts, along which it corrects the speed and measures the water.
+    Vec holdDirection() const;
+
     Real outflowLevel_ = 0.0; // measured at the start of each step, by exchange()
     Real inflowLevel_ = 0.0;  // the same
     Real correction_ = 0.0;   // the hold's correction at correctionTime_ [m/s]

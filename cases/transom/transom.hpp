@@ -20,6 +20,14 @@ constexpr BowShape bowShapeOf(Bow bow) {
 }
 constexpr BowShape kRampBow = bowShapeOf(Bow::Ramp); // the default bow's lengths
 
+// Each tank's default water depth / lambda0 and travel after the ramp before the window / lambda0
+// (TransomParams, setTank).
+struct TankSizes {
+    double depthOverLambda0, developLengths;
+};
+constexpr TankSizes kChannelSizes{0.4, 4.0};
+constexpr TankSizes kTowedSizes{1.0 / 3.0, 6.0};
+
 // Lengths in units of the draft T, times in units of T / U, unless stated.
 struct TransomParams {
     double froude = 2.5;     // Fn_T = U / sqrt(g T) [-]
@@ -33,12 +41,12 @@ struct TransomParams {
     // Water depth / lambda0 (the tank's default: setTank): the channel's 0.4 (U / sqrt(g d) = 0.63, the
     // hydrostatic compression g d / c0^2 2.5% at c0 = 10 U; 2/3 would compress it 4.2%), the towed tank's
     // 1/3 (transcritical, U / sqrt(g d) = 0.69: its surge grows; cases/transom/README.md, "The tank").
-    double depthOverLambda0 = 0.4;
+    double depthOverLambda0 = kChannelSizes.depthOverLambda0;
     double rampTime = 5.0;  // speed ramp (1 - cos) / 2 over this time [T / U]
     double startGap = 0.25; // initial transom distance from the back wall / lambda0
     // Travel after the ramp before the window / lambda0 (the tank's default: setTank): the channel's 4 (the
     // wake's water has passed the body: the stations reach 3 lambda0), the towed tank's 6 (wake 3 lambda0).
-    double developLengths = 4.0;
+    double developLengths = kChannelSizes.developLengths;
     double windowLengths = 0.0;  // travel during the averaging window / lambda0; 0: windowLengthsOf
     double aheadGap = 0.5;       // towed: bow to far wall at the end / lambda0; 0: the echo-free tank
     double wakeLengths = 3.0;    // stations from xi = 0 to this / lambda0

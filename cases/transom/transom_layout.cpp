@@ -121,8 +121,9 @@ void shapeBow(TransomParams& p) {
 
 void setTank(TransomParams& p, Tank tank) {
     p.tank = tank;
-    p.depthOverLambda0 = tank == Tank::Channel ? 0.4 : 1.0 / 3.0;
-    p.developLengths = tank == Tank::Channel ? 4.0 : 6.0;
+    const TankSizes& sizes = tank == Tank::Channel ? kChannelSizes : kTowedSizes;
+    p.depthOverLambda0 = sizes.depthOverLambda0;
+    p.developLengths = sizes.developLengths;
 }
 
 } // namespace sph::cases
