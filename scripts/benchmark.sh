@@ -97,19 +97,19 @@ NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
     ns[key, t] = $col["ns_per_pair_core"]
     nb[key] = $col["mean_neighbours"]
     grid[key, t] = $col["grid_pct"]; rates[key, t] = $col["rates_pct"]; wallp[key, t] = $col["wall_pressure_pct"]
-    filt[key, t] = $col["filter_pct"]; integ[key, t] = $col["integration_pct"]
+    filt[key, t] = $col["filter_pct"]; integ[key, t] = $col["integration_pct"]; shift[key, t] = $col["shifting_pct"]
     outp[key, t] = $col["output_pct_at_interval"]; mem[key, t] = $col["bytes_per_particle"]
 }
 END {
-    printf "%-31s %8s %12s %12s %9s %9s %7s %7s %7s %7s %7s %7s %8s\n", "case particles", "nbrs", \
+    printf "%-31s %8s %12s %12s %9s %9s %7s %7s %7s %7s %7s %7s %7s %8s\n", "case particles", "nbrs", \
         "p-steps/s 1T", "p-steps/s 2T", "speed-up", "ns/pair", "grid%", "wallp%", "rates%", "filt%", \
-        "integ%", "output%", "B/part"
+        "integ%", "shift%", "output%", "B/part"
     for (k = 1; k <= n; ++k) {
         key = order[k]
         s = pss[key, 1] > 0 ? pss[key, 2] / pss[key, 1] : 0
-        printf "%-31s %8.1f %12.3g %12.3g %9.2f %9.2f %7.1f %7.1f %7.1f %7.1f %7.1f %7.2f %8.0f\n", key, nb[key], \
-            pss[key, 1], pss[key, 2], s, ns[key, 2], grid[key, 2], wallp[key, 2], rates[key, 2], filt[key, 2], \
-            integ[key, 2], outp[key, 2], mem[key, 2]
+        printf "%-31s %8.1f %12.3g %12.3g %9.2f %9.2f %7.1f %7.1f %7.1f %7.1f %7.1f %7.1f %7.2f %8.0f\n", key, \
+            nb[key], pss[key, 1], pss[key, 2], s, ns[key, 2], grid[key, 2], wallp[key, 2], rates[key, 2], \
+            filt[key, 2], integ[key, 2], shift[key, 2], outp[key, 2], mem[key, 2]
     }
     print "(ns/pair: fused rates pass, per neighbour pair per core, 2 threads; percentages of a step at 2 threads;"
     print " output%: one frame at the case'"'"'s default interval; B/part: peak RSS growth per particle)"

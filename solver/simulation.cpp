@@ -129,7 +129,7 @@ void Simulation::advance(Real dt) {
 
 void Simulation::step() {
     if (channel_) {
-        const PhaseTimer timer(profile_.integration);
+        const PhaseTimer timer(profile_.channel);
         channel_->exchange(ps_, time_);
     }
     rebuildGrid(false);
@@ -149,13 +149,13 @@ void Simulation::step() {
     evaluateRates(time_ + 0.5 * dt);
     advance(dt);
     if (channel_) {
-        const PhaseTimer timer(profile_.integration);
+        const PhaseTimer timer(profile_.channel);
         channel_->damp(ps_, time_ + dt, dt);
         channel_->finishStep(time_ + dt);
     }
     if (settings_.shifting > 0.0) {
         ensureGrid();
-        const PhaseTimer timer(profile_.integration);
+        const PhaseTimer timer(profile_.shifting);
         shiftParticles(ps_, grid_, kernel_.radius(), settings_.shifting, kernel_.h(),
                        settings_.shiftNearSurface, settings_.shiftingMaxPressure);
     }

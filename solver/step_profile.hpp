@@ -12,10 +12,28 @@ struct StepProfile {
     double rates = 0.0;        // the fused neighbour pass: continuity, momentum, XSPH, signal speed
     double timeStep = 0.0;     // Monaghan & Kos time step
     double integration = 0.0;  // copy of the step-start state, predictor and corrector updates
+    double shifting = 0.0;     // particle shifting (its free-surface test and the shift)
+    double channel = 0.0;      // an open channel's exchange of particles, damping and stream hold
     double filter = 0.0;       // MLS density filter
     long rateEvaluations = 0;  // rates passes (two per step)
 
-    double total() const { return grid + derived + wallPressure + rates + timeStep + integration + filter; }
+    // The seconds spent since `start`, an earlier copy of this profile.
+    StepProfile since(const StepProfile& start) const {
+        return {grid - start.grid,
+                derived - start.derived,
+                wallPressure - start.wallPressure,
+                rates - start.rates,
+                timeStep - start.timeStep,
+                integration - start.integration,
+                shifting - start.shifting,
+                channel - start.channel,
+                filter - start.filter,
+                rateEvaluations - start.rateEvaluations};
+    }
+
+    double total() const {
+        return grid + derived + wallPressure + rates + timeStep + integration + shifting + channel + filter;
+    }
 };
 
 // Adds the seconds from its construction to its destruction to one phase of a StepProfile.

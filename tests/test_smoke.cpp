@@ -71,6 +71,29 @@ TEST_P(CaseSmoke, RunsAFewStepsAndWritesAReadableSeries) {
     }
     EXPECT_NEAR(previous, summary.simulatedTime, 1e-12);
     root->Delete();
+
+    // Where the time went: two rates passes a step, and shares of the process's time that neither overlap
+    // nor leave a gap (each phase timed once; "the rest" the remainder), so they add up to 100% within
+    // their printed rounding (0.05% each).
+    EXPECT_EQ(summary.profile.rateEvaluations, 2 * summary.steps);
+    EXPECT_GT(summary.profile.rates, 0.0);
+    EXPECT_LE(summary.profile.total() + summary.monitorSeconds + summary.processOutputSeconds,
+              summary.processSeconds);
+    const std::string text = log.str();
+    const auto at = text.find("time (this process's ");
+    ASSERT_NE(at, std::string::npos) << text;
+    std::istringstream line(
+        text.substr(text.find(':', at) + 1, text.find('\n', at) - text.find(':', at) - 1));
+    double sum = 0.0;
+    int shares = 0;
+    for (std::string item; std::getline(line, item, ',');) {
+        const auto percent = item.rfind('%');
+        ASSERT_NE(percent, std::string::npos) << item;
+        sum += std::stod(item.substr(item.rfind(' ', percent) + 1));
+        ++shares;
+    }
+    EXPECT_GE(shares, 3);
+    EXPECT_NEAR(sum, 100.0, 0.05 * shares + 1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllCases, CaseSmoke, ::testing::ValuesIn([] {

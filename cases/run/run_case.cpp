@@ -135,6 +135,37 @@ std::string effectiveConfig(const CaseSetup& setup) {
 
 namespace {
 
+// Where this process's wall time went: the step's phases (solver/step_profile.hpp), the health check and
+// the probes, the frames, and the rest (checkpoints, the progress line), in % of the process's time.
+void logTimeShares(std::ostream& log, const RunSummary& summary) {
+    const double total = summary.processSeconds;
+    if (total <= 0.0) return;
+    const StepProfile& p = summary.profile;
+    const double counted = p.total() + summary.monitorSeconds + summary.processOutputSeconds;
+    const std::pair<const char*, double> shares[] = {{"rates passes", p.rates},
+                                                     {"grid and neighbour list", p.grid},
+                                                     {"wall pressure", p.wallPressure},
+                                                     {"equation of state", p.derived},
+                                                     {"time step", p.timeStep},
+                                                     {"integration", p.integration},
+                                                     {"shifting", p.shifting},
+                                                     {"channel", p.channel},
+                                                     {"density filter", p.filter},
+                                                     {"health and probes", summary.monitorSeconds},
+                                                     {"output", summary.processOutputSeconds},
+                                                     {"the rest", std::max(0.0, total - counted)}};
+    std::ostringstream line;
+    line << "time (this process's " << std::setprecision(4) << total << " s):" << std::fixed
+         << std::setprecision(1);
+    const char* sep = " ";
+    for (const auto& [name, seconds] : shares) {
+        if (seconds < 5e-4 * total) continue;
+        line << sep << name << " " << 100.0 * seconds / total << "%";
+        sep = ", ";
+    }
+    log << line.str() << "\n";
+}
+
 // The summary line; wallBefore >= 0 for a resumed run: the wall time of its earlier processes [s].
 void logSummary(std::ostream& log, const RunSummary& summary, double wallBefore) {
     log << "summary: " << summary.particles << " particles, " << summary.steps << " steps, "
@@ -147,6 +178,7 @@ void logSummary(std::ostream& log, const RunSummary& summary, double wallBefore)
         log << "; fluid particles outside the domain: up to " << summary.maxFluidOutside
             << " (kept, in the edge cells of the grid)";
     log << "\n";
+    logTimeShares(log, summary);
 }
 
 // The run's frames and diagnostics, opened fresh (with config.toml and the probes' files) or, resuming,
@@ -220,6 +252,9 @@ class TimeLoop {
         return end;
     }
 
+    // Wall time this process spent in the health check and the probes after each step [s].
+    double monitorSeconds() const { return monitorSeconds_; }
+
   private:
     bool finished() const { return sim_.time() >= setup_.endTime - tolerance_; }
     std::filesystem::path checkpointFile() const { return outputDir_ / "checkpoint.bin"; }
@@ -227,11 +262,13 @@ class TimeLoop {
     // One step, its health check, the probes and, when due (or at the end), a frame.
     void step() {
         sim_.step();
+        const auto monitorStart = Clock::now();
         const HealthReport health = checkHealth(sim_.particles(), setup_.settings, sim_.lastDt(), dtFloor_,
                                                 setup_.bodyInterior, sim_.time());
         if (!health.ok()) stopUnhealthy(sim_, health, out_.frames, outputDir_);
         loop_.maxFluidOutside = std::max(loop_.maxFluidOutside, health.fluidOutside);
         for (auto& probe : setup_.probes) probe->sample(sim_);
+        monitorSeconds_ += secondsSince(monitorStart);
         if (sim_.time() >= loop_.nextOutput - tolerance_ || finished()) {
             writeOutput();
             while (loop_.nextOutput <= sim_.time() + tolerance_) loop_.nextOutput += setup_.outputInterval;
@@ -265,6 +302,7 @@ class TimeLoop {
     const double dtFloor_;
     const Clock::time_point start_ = Clock::now();
     Clock::time_point lastCheckpoint_ = start_;
+    double monitorSeconds_ = 0.0;
 };
 
 void logStart(std::ostream& log, const CaseSetup& setup, const Simulation& sim,
@@ -293,7 +331,9 @@ RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std
     Simulation sim(control.resume ? std::move(resumed.particles) : std::move(setup.particles), setup.settings,
                    setup.motion, resumed.clock, setup.channel);
     logStart(log, setup, sim, outputDir, control.resume ? &resumed.loop : nullptr);
-    const LoopState end = TimeLoop(setup, sim, outputs, resumed.loop, outputDir, config).run(control, log);
+    const StepProfile before = sim.profile(); // the set-up's grid is not the loop's
+    TimeLoop loop(setup, sim, outputs, resumed.loop, outputDir, config);
+    const LoopState end = loop.run(control, log);
     std::error_code ec;
     std::filesystem::remove(outputDir / "checkpoint.bin", ec); // the run is complete: nothing to resume
 
@@ -305,6 +345,10 @@ RunSummary runCase(CaseSetup& setup, const std::filesystem::path& outputDir, std
     summary.wallSeconds = end.wallSeconds;
     summary.outputSeconds = end.outputSeconds;
     summary.maxFluidOutside = end.maxFluidOutside;
+    summary.profile = sim.profile().since(before);
+    summary.monitorSeconds = loop.monitorSeconds();
+    summary.processSeconds = end.wallSeconds - resumed.loop.wallSeconds;
+    summary.processOutputSeconds = end.outputSeconds - resumed.loop.outputSeconds;
     std::ostringstream lines;
     for (auto& probe : setup.probes) probe->finish(sim, lines);
     logSummary(log, summary, control.resume ? resumed.loop.wallSeconds : -1.0);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "cases/case.hpp"
+#include "solver/step_profile.hpp"
 
 #include <filesystem>
 #include <ostream>
@@ -18,6 +19,11 @@ struct RunSummary {
     double wallSeconds = 0.0;   // [s]
     double outputSeconds = 0.0; // wall time spent writing frames [s]
     int maxFluidOutside = 0;    // most fluid particles outside the domain after a step
+    // This process's share of the run (a resumed run's earlier processes excluded):
+    StepProfile profile;               // the step's phases [s]
+    double monitorSeconds = 0.0;       // the health check and the probes after each step [s]
+    double processSeconds = 0.0;       // wall time [s]
+    double processOutputSeconds = 0.0; // frames [s]
 };
 
 // The configuration of the run as TOML: the options that reproduce it (readable by --config), and

@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
         for (int i = 0; i < warmup; ++i) sim.step();
 
         // Timed blocks: wall time and the profile of each.
-        std::vector<double> wall, grid, derived, wallP, rates, timeStep, integration, filter;
+        std::vector<double> wall, grid, derived, wallP, rates, timeStep, integration, shifting, filter;
         for (int r = 0; r < repeats; ++r) {
             const StepProfile p0 = sim.profile();
             const auto t0 = Clock::now();
@@ -182,6 +182,7 @@ int main(int argc, char** argv) {
             rates.push_back(p1.rates - p0.rates);
             timeStep.push_back(p1.timeStep - p0.timeStep);
             integration.push_back(p1.integration - p0.integration);
+            shifting.push_back(p1.shifting - p0.shifting);
             filter.push_back(p1.filter - p0.filter);
         }
         // The stepping's own memory: the set-up (case, simulation) and the steps, before the term timings
@@ -247,6 +248,7 @@ int main(int argc, char** argv) {
             {"rates_pct", 100 * tRates / tBlock},
             {"time_step_pct", 100 * median(timeStep) / tBlock},
             {"integration_pct", 100 * median(integration) / tBlock},
+            {"shifting_pct", 100 * median(shifting) / tBlock},
             {"filter_pct", 100 * median(filter) / tBlock},
             {"rates_pass_ms", 1e3 * tRates / evaluations},
             {"continuity_pass_ms", 1e3 * tContinuity},
