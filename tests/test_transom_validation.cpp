@@ -1,7 +1,8 @@
 // Long validation of the transom stern against physical bounds (VALIDATION.md section 3), at the
 // default T/dx = 3 (label validation_long, not in the suite): Fn_T = 2 and 2.5 run side by side, one
 // thread each, about 26 minutes on 2 cores; Fn_T = 3; the regime's order (Fn_T = 1.75 and 3); and at
-// T/dx = 6 the wet transom at Fn_T = 1.0 and the order against 1.5 (about 10 minutes).
+// T/dx = 6 the wet transom at Fn_T = 1.0 and the order against 1.5 (about 10 minutes), and the order
+// of 1.5 and 2.5 in the held channel (about 40 minutes).
 #include "transom_validation.hpp"
 
 #include <thread>
@@ -95,4 +96,29 @@ TEST(TransomValidation, WetTransomAndRegimeOrderAtSixParticlesPerDraft) {
     ASSERT_TRUE(wet.stopped.empty()) << wet.stopped;
     EXPECT_LT(wet.results.dryFraction, 0.5);
     sph::test::expectDrierBeyondTheWindowsError(wet, drier);
+}
+
+// The regime's order in the default tank, the held channel, at T/dx = 6 in the regime map's layout (2
+// lambda0 of travel before a window of 1 lambda0; cases/transom/README.md, "The held channel at T/dx =
+// 6"): Fn_T = 1.5 against 2.5, side by side, one thread each, about 40 minutes (2.5's run). Its runs take
+// the map's options (the map, 2026-12-21: dry 39% (halves 7%, 71%) and 100% (100%, 100%); this test not
+// yet run). Bound: drier at 2.5
+// beyond the window's error (Peltonen et al. 2021: wet at 1.75, critical at 2.66; Vanden-Broeck 1980:
+// steady dry-transom flow only above about 2.2); the model's 1.5 is dry earlier than the LES, the
+// resolution's doing (the same README). The bottom stays wetted at both (issue 19, item 1).
+TEST(TransomValidation, RegimeOrderInTheHeldChannelAtSixParticlesPerDraft) {
+    const auto mapPoint = [](double froude) {
+        TransomParams p;
+        p.froude = froude;
+        p.resolution = 6.0;
+        p.developLengths = 2.0;
+        p.windowLengths = 1.0;
+        std::ostringstream name;
+        name << "transom_regime_held_fn" << froude << "_res6";
+        return sph::test::runTransom(p, name.str(), 1);
+    };
+    const auto [wetter, drier] = sideBySide([&] { return mapPoint(1.5); }, [&] { return mapPoint(2.5); });
+    sph::test::expectWaterOnTheBottom(wetter, true);
+    sph::test::expectWaterOnTheBottom(drier, true);
+    sph::test::expectDrierBeyondTheWindowsError(wetter, drier);
 }
