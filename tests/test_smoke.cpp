@@ -74,7 +74,7 @@ TEST_P(CaseSmoke, RunsAFewStepsAndWritesAReadableSeries) {
 
     // Where the time went: two rates passes a step, and shares of the process's time that neither overlap
     // nor leave a gap (each phase timed once; "the rest" the remainder), so they add up to 100% within
-    // their printed rounding (0.05% each).
+    // the printing: each of the line's twelve shares is printed to 0.05% or, below 0.05%, left out.
     EXPECT_EQ(summary.profile.rateEvaluations, 2 * summary.steps);
     EXPECT_GT(summary.profile.rates, 0.0);
     EXPECT_LE(summary.profile.total() + summary.monitorSeconds + summary.processOutputSeconds,
@@ -93,7 +93,7 @@ TEST_P(CaseSmoke, RunsAFewStepsAndWritesAReadableSeries) {
         ++shares;
     }
     EXPECT_GE(shares, 3);
-    EXPECT_NEAR(sum, 100.0, 0.05 * shares + 1e-9);
+    EXPECT_NEAR(sum, 100.0, 0.05 * 12 + 1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllCases, CaseSmoke, ::testing::ValuesIn([] {
