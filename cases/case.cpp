@@ -116,6 +116,7 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     s.shifting = checkedOption(o.shifting, "--shifting", 0.0, 1.0, s.shifting);
     if (o.shiftingSurface) s.shiftNearSurface = *o.shiftingSurface;
     if (o.pairPrecision) s.pairPrecision = *o.pairPrecision;
+    if (o.integrator) s.integrator = *o.integrator;
     s.shiftingMaxPressure = checkedOption(o.shiftingMaxPressure, "--shifting-max-pressure", -1e12, 1e12,
                                           s.shiftingMaxPressure, "Pa");
     if (o.tensionControl) s.tensionControl = *o.tensionControl;

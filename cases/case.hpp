@@ -61,8 +61,9 @@ struct RunOverrides {
     std::optional<double> c0;                // [m/s]
     std::optional<double> c0Factor;          // c0 / reference speed [-]
     std::optional<double> cfl;               // [-]
-    std::optional<double> eps;               // [-]
-    std::optional<int> filterInterval;       // [steps]
+    std::optional<Integrator> integrator;
+    std::optional<double> eps;         // [-]
+    std::optional<int> filterInterval; // [steps]
     std::optional<ViscosityModel> viscosity;
     std::optional<BoundaryModel> boundary;
     std::optional<bool> xsphWalls;       // walls take part in the XSPH mean

@@ -115,7 +115,8 @@ void OpenChannel::exchange(ParticleSet& ps, Real t) {
     if (!entered.empty()) {
         const int added = static_cast<int>(entered.size());
         ps.resize(n + added);
-        ParticleSet::forEachField(ps, [&](std::string_view, FieldRole, auto& field) {
+        ParticleSet::forEachField(ps, [&](std::string_view, FieldRole role, auto& field) {
+            if (!ParticleSet::inUse(role, field)) return;
             for (int k = 0; k < added; ++k) field[n + k] = field[entered[k]];
         });
         for (int k = 0; k < added; ++k) {

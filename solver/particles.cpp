@@ -4,7 +4,9 @@
 namespace sph {
 
 void ParticleSet::resize(int n) {
-    forEachField(*this, [n](std::string_view, FieldRole, auto& field) { field.resize(n); });
+    forEachField(*this, [n](std::string_view, FieldRole role, auto& field) {
+        if (inUse(role, field)) field.resize(n);
+    });
 }
 
 void ParticleSet::add(const Vec& position, const Vec& velocity, Real density, Real mass, ParticleType t) {
@@ -22,6 +24,7 @@ void ParticleSet::reorder(const std::vector<int>& perm, bool carryStepStart) {
     const int n = static_cast<int>(perm.size());
     forEachField(*this, [&](std::string_view, FieldRole role, auto& field) {
         if (role == FieldRole::Scratch || (role == FieldRole::StepStart && !carryStepStart)) return;
+        if (!inUse(role, field)) return;
         std::decay_t<decltype(field)> sorted(n);
 #pragma omp parallel for schedule(static)
         for (int k = 0; k < n; ++k) sorted[k] = field[perm[k]];

@@ -13,6 +13,8 @@ enum class FieldRole {
     State,     // the particle's state: always carried through a reorder
     StepStart, // copy of the state at the start of a step: carried through a reorder inside a step
     Scratch,   // rates and derived terms, recomputed after every reorder
+    History,   // the state of the step before (the Verlet integrator's): while in use (not empty), sized,
+               // carried through every reorder and kept in a checkpoint like the state; empty otherwise
 };
 
 struct ParticleSet {
@@ -27,6 +29,9 @@ struct ParticleSet {
     std::vector<Vec> rStart;
     std::vector<Vec> vStart;
     std::vector<Real> rhoStart;
+    // The state at the step before, for the Verlet integrator (empty when it is not in use).
+    std::vector<Vec> vPrevious;
+    std::vector<Real> rhoPrevious;
     // Derived from the equation of state after every update.
     std::vector<Real> p;         // pressure [Pa]
     std::vector<Real> c;         // sound speed [m/s]
@@ -41,7 +46,8 @@ struct ParticleSet {
     std::vector<Vec> gradC;   // concentration gradient sum_b V_b grad_a W_ab [1/m], for shifting
     std::vector<Real> divR;   // divergence of position -sum_b V_b r_ab . grad_a W_ab [-], for shifting
 
-    // Calls f(name, role, vector) for every field: the single list that resize and reorder walk.
+    // Calls f(name, role, vector) for every field: the single list that resize and reorder walk (a
+    // History field only while it is in use: inUse).
     template <class Self, class F> static void forEachField(Self& s, F&& f) {
         f("position", FieldRole::State, s.r);
         f("velocity", FieldRole::State, s.v);
@@ -52,6 +58,8 @@ struct ParticleSet {
         f("position_start", FieldRole::StepStart, s.rStart);
         f("velocity_start", FieldRole::StepStart, s.vStart);
         f("density_start", FieldRole::StepStart, s.rhoStart);
+        f("velocity_previous", FieldRole::History, s.vPrevious);
+        f("density_previous", FieldRole::History, s.rhoPrevious);
         f("pressure", FieldRole::Scratch, s.p);
         f("sound_speed", FieldRole::Scratch, s.c);
         f("p_over_rho2", FieldRole::Scratch, s.pOverRho2);
@@ -66,6 +74,10 @@ struct ParticleSet {
     }
 
     int size() const { return static_cast<int>(r.size()); }
+    // Whether a field of this role is kept: every field but a History field that is empty.
+    template <class Field> static bool inUse(FieldRole role, const Field& field) {
+        return role != FieldRole::History || !field.empty();
+    }
     void resize(int n);
     // Appends one particle with the given state; the other fields are zero.
     void add(const Vec& position, const Vec& velocity, Real density, Real mass, ParticleType t);

@@ -75,6 +75,15 @@ std::map<std::string, ShiftNearSurface> shiftNearSurfaceByName() {
     return names;
 }
 
+std::string toString(Integrator i) {
+    return i == Integrator::Verlet ? "verlet" : "predictor-corrector";
+}
+
+std::map<std::string, Integrator> integratorsByName() {
+    return {{toString(Integrator::PredictorCorrector), Integrator::PredictorCorrector},
+            {toString(Integrator::Verlet), Integrator::Verlet}};
+}
+
 std::string toString(PairPrecision p) {
     return p == PairPrecision::Double ? "double" : "single";
 }

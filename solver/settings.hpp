@@ -40,6 +40,10 @@ enum class PairLoop { Symmetric, Gather };
 // in double) or double.
 enum class PairPrecision { Single, Double };
 
+// The time integration (solver/simulation.hpp): the paper's predictor-corrector (two rates evaluations a
+// step), or Verlet's (one: v and rho from the step before's over 2 dt, DualSPHysics' scheme).
+enum class Integrator { PredictorCorrector, Verlet };
+
 // What particle shifting does within the kernel support of the free surface (solver/particle_shifting.hpp).
 enum class ShiftNearSurface {
     Dropped,    // no shift there (Lind et al. 2012)
@@ -57,6 +61,7 @@ struct SolverSettings {
     // Whether wall and body particles take part in a fluid particle's XSPH mean (the paper's, METHOD.md);
     // off, the fluid's transport velocity is not drawn toward the walls' (consistent with free-slip walls).
     bool xsphAgainstWalls = true;
+    Integrator integrator = Integrator::PredictorCorrector;
     Real cfl = 0.2;                // Courant number of the Monaghan & Kos time step [-]
     int filterInterval = 30;       // MLS density filter every N steps; 0 = off
     Vec gravity = Vec(0.0, -9.81); // [m/s^2]
@@ -101,6 +106,9 @@ std::map<std::string, BoundaryModel> boundaryModelsByName();
 std::string toString(ShiftNearSurface s);
 // Every treatment of the shift near the surface by its toString name, for the command lines.
 std::map<std::string, ShiftNearSurface> shiftNearSurfaceByName();
+std::string toString(Integrator i);
+// Every integrator by its toString name, for the command lines.
+std::map<std::string, Integrator> integratorsByName();
 std::string toString(PairPrecision p);
 // Every pair precision by its toString name, for the command lines.
 std::map<std::string, PairPrecision> pairPrecisionByName();

@@ -1,4 +1,5 @@
-// The step recipe: grid, rates, predictor, rates, corrector, shifting, filter, equation of state.
+// The step recipe: grid, rates, predictor, rates, corrector (or one Verlet update), shifting, filter,
+// equation of state.
 #include "solver/simulation.hpp"
 
 #include "solver/mls_filter.hpp"
@@ -16,6 +17,10 @@ namespace {
 
 // Padding of the grid cells beyond the kernel support, in units of h.
 constexpr Real kSkinOverH = 0.1;
+
+// The Verlet integrator's plain Euler step every this many steps, which keeps the two interleaved
+// sequences of its steps together (DualSPHysics' VerletSteps).
+constexpr long kVerletEulerInterval = 40;
 
 } // namespace
 
@@ -66,10 +71,14 @@ void Simulation::ensureGrid() {
     if (2.0 * std::sqrt(maxMove2) > skin_) rebuildGrid(true);
 }
 
-void Simulation::updateDerived(Real t) {
-    const PhaseTimer timer(profile_.derived);
+void Simulation::applyBoundaryVelocity(Real t) {
     if (motion_) applyBodyVelocity(*motion_, t, ps_);
     if (channel_) channel_->applyBoundaryVelocity(ps_, t);
+}
+
+void Simulation::updateDerived(Real t) {
+    const PhaseTimer timer(profile_.derived);
+    applyBoundaryVelocity(t);
     applyEquationOfState(settings_.eos, ps_);
 }
 
@@ -127,6 +136,33 @@ void Simulation::advance(Real dt) {
     }
 }
 
+void Simulation::advanceVerlet(Real dt) {
+    const PhaseTimer timer(profile_.integration);
+    const int n = ps_.size();
+    const bool dynamic = hasContinuity(settings_.boundary);
+    const Real rhoFloor = dynamic && settings_.boundaryDensityFloor ? settings_.eos.rho0 : 0.0;
+    const bool afterFilter = settings_.filterInterval > 0 && steps_ % settings_.filterInterval == 0;
+    const bool euler = ps_.vPrevious.empty() || steps_ % kVerletEulerInterval == 0 || afterFilter;
+    ps_.vPrevious.resize(n);
+    ps_.rhoPrevious.resize(n);
+    const Real span = euler ? dt : 2.0 * dt; // from phi^n, or from phi^{n-1}
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) {
+        const Vec vFrom = euler ? ps_.v[a] : ps_.vPrevious[a];
+        const Real rhoFrom = euler ? ps_.rho[a] : ps_.rhoPrevious[a];
+        ps_.vPrevious[a] = ps_.v[a];
+        ps_.rhoPrevious[a] = ps_.rho[a];
+        if (ps_.isFluid(a)) {
+            ps_.r[a] += dt * ps_.drdt[a] + (0.5 * dt * dt) * ps_.dvdt[a];
+            ps_.v[a] = vFrom + span * ps_.dvdt[a];
+            ps_.rho[a] = rhoFrom + span * ps_.drhodt[a];
+            continue;
+        }
+        ps_.r[a] += dt * ps_.v[a]; // the prescribed velocity at the step's middle
+        if (dynamic && ps_.isWallOrBody(a)) ps_.rho[a] = std::max(rhoFrom + span * ps_.drhodt[a], rhoFloor);
+    }
+}
+
 void Simulation::step() {
     if (channel_) {
         const PhaseTimer timer(profile_.channel);
@@ -134,7 +170,8 @@ void Simulation::step() {
     }
     rebuildGrid(false);
     updateDerived(time_);
-    saveStepStart();
+    const bool verlet = settings_.integrator == Integrator::Verlet;
+    if (!verlet) saveStepStart();
 
     evaluateRates(time_);
     Real dt;
@@ -142,12 +179,19 @@ void Simulation::step() {
         const PhaseTimer timer(profile_.timeStep);
         dt = computeTimeStep(ps_, kernel_.h(), settings_.eos.c0, settings_.cfl);
     }
-    advance(0.5 * dt);
-
-    ensureGrid();
-    updateDerived(time_ + 0.5 * dt);
-    evaluateRates(time_ + 0.5 * dt);
-    advance(dt);
+    if (verlet) {
+        {
+            const PhaseTimer timer(profile_.derived);
+            applyBoundaryVelocity(time_ + 0.5 * dt);
+        }
+        advanceVerlet(dt);
+    } else {
+        advance(0.5 * dt);
+        ensureGrid();
+        updateDerived(time_ + 0.5 * dt);
+        evaluateRates(time_ + 0.5 * dt);
+        advance(dt);
+    }
     if (channel_) {
         const PhaseTimer timer(profile_.channel);
         channel_->damp(ps_, time_ + dt, dt);

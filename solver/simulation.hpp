@@ -34,6 +34,8 @@ class Simulation {
     //  2. rates at t^n; dt from them (Monaghan & Kos); predictor phi^{n+1/2} = phi^n + dt/2 rate^n;
     //  3. rates at t^{n+1/2}; phi^{n+1} = 2 (phi^n + dt/2 rate^{n+1/2}) - phi^n = phi^n + dt rate^{n+1/2};
     //  4. every filterInterval steps the MLS density filter; the EOS gives P^{n+1}.
+    // With settings.integrator Verlet steps 2-3 are one rates evaluation at t^n and advanceVerlet (below):
+    // one evaluation a step instead of two, at the price of the paper's scheme (DualSPHysics' Verlet).
     // Fluid particles take all three updates; boundary particles take density (dynamic boundary; with the
     // extrapolated wall pressure its pass sets their pressure before each rates pass), and positions from
     // their prescribed velocity (walls: zero). The grid's cells are padded by a skin, and it is
@@ -72,6 +74,12 @@ class Simulation {
     void ensureGrid();
     void saveStepStart();
     void advance(Real dt); // phi = phi_start + dt * rate
+    // Verlet: v^{n+1} = v^{n-1} + 2 dt dvdt^n, rho likewise, r^{n+1} = r^n + dt drdt^n + dt^2 dvdt^n / 2
+    // for the fluid; from v^n and rho^n over dt (Euler) on the first step, every kVerletEulerInterval
+    // steps and after a density filter. Boundary particles move with their velocity (set to the step's
+    // middle) and take the density rate. The state of t^n becomes the history (ps.vPrevious, rhoPrevious).
+    void advanceVerlet(Real dt);
+    void applyBoundaryVelocity(Real t); // the body's and the channel's prescribed velocities at t
     void updateDerived(Real t);
 
     ParticleSet ps_;

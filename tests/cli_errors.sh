@@ -21,6 +21,7 @@ expect_error "not in" --case no_such_case
 expect_error "resolution" --case dam_break --resolution -4
 expect_error "resolution" --case dam_break --resolution abc
 expect_error "cfl" --case dam_break --cfl 0
+expect_error "integrator" --case dam_break --integrator leapfrog
 expect_error "c0" --case dam_break --c0 5 --c0-factor 10
 expect_error "--boundary: must be one of combined, dynamic, extrapolated, got .mirrored." --case dam_break --boundary mirrored
 expect_error "boundary-viscosity" --case dam_break --boundary-viscosity -1

@@ -137,6 +137,20 @@ TEST(Checkpoint, ResumedChannelRunWritesTheSameFilesAsOneRunThrough) {
         45);
 }
 
+// The Verlet integrator's history (v and rho of the step before) is part of the state: resumed at step
+// 45, not an Euler step (those come every 40 steps and after each density filter, every 30), so a
+// history lost in the checkpoint would change the run. In the channel, where particles enter and leave.
+TEST(Checkpoint, ResumedVerletChannelRunWritesTheSameFilesAsOneRunThrough) {
+    expectResumeReproducesTheRun(
+        "channel_verlet",
+        [] {
+            cases::CaseSetup setup = shortTransom(0.02, cases::Tank::Channel);
+            setup.settings.integrator = Integrator::Verlet;
+            return setup;
+        },
+        45);
+}
+
 // Particles are the same at any thread count, so a run may be resumed at another one.
 TEST(Checkpoint, RunResumedAtOneThreadWritesTheSameFiles) {
     if (omp_get_max_threads() < 2) omp_set_num_threads(2);

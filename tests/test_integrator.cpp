@@ -1,4 +1,5 @@
-// Unit test of the predictor-corrector step: second-order convergence under time-dependent forcing.
+// Unit test of the predictor-corrector step: second-order convergence under time-dependent forcing; the
+// Verlet integrator's the same, and exact in free fall.
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -14,9 +15,10 @@ namespace {
 // A lone fluid particle under gravity ramped in as g (1 - cos(pi t / T)) / 2 has
 // v(t) = g/2 (t - T/pi sin(pi t/T)), y(t) = g/2 (t^2/2 + (T/pi)^2 (cos(pi t/T) - 1)) for t < T.
 // Returns the error in (y, v) after `steps` steps at the given CFL number, relative to the exact.
-std::pair<Real, Real> rampError(Real cfl, int steps) {
+std::pair<Real, Real> rampError(Real cfl, int steps, Integrator integrator = Integrator::PredictorCorrector) {
     const Real dx = 0.01;
     SolverSettings s = freeSettings(dx);
+    s.integrator = integrator;
     s.gravity = Vec(0.0, -9.81);
     s.gravityRampTime = 0.5;
     s.cfl = cfl;
@@ -48,6 +50,45 @@ TEST(Integrator, ConvergesAtSecondOrder) {
     EXPECT_GT(coarse.first, 0.0);
     EXPECT_NEAR(orderY, 2.0, 0.3) << "position errors " << coarse.first << " -> " << fine.first;
     EXPECT_NEAR(orderV, 2.0, 0.3) << "velocity errors " << coarse.second << " -> " << fine.second;
+}
+
+// Verlet's v^{n+1} = v^{n-1} + 2 dt a^n is second order too; its Euler steps (the first, one every 40)
+// each add a local error of order dt^2, so over a fixed time their share of the error falls only as dt.
+// At these step counts (one Euler step in 40 steps, two in 80) the observed orders are printed and must
+// be above 1.5 (1 would be a first-order scheme).
+TEST(Integrator, VerletConvergesAboveFirstOrder) {
+    const auto coarse = rampError(0.4, 40, Integrator::Verlet);
+    const auto fine = rampError(0.2, 80, Integrator::Verlet);
+    const Real orderY = std::log2(coarse.first / fine.first);
+    const Real orderV = std::log2(coarse.second / fine.second);
+    std::cout << "Verlet's observed order: position " << orderY << ", velocity " << orderV << " (errors "
+              << coarse.first << " -> " << fine.first << ", " << coarse.second << " -> " << fine.second
+              << ")\n";
+    EXPECT_GT(coarse.first, 0.0);
+    EXPECT_GT(orderY, 1.5);
+    EXPECT_GT(orderV, 1.5);
+}
+
+// Under constant gravity both of Verlet's updates are exact (r^{n+1} = r^n + dt v^n + dt^2 g / 2,
+// v^{n+1} = v^{n-1} + 2 dt g, and the Euler step's v^n + dt g): a lone particle falls as y = g t^2 / 2 to
+// round-off over 100 steps, through its Euler steps (the first, the 40th, the 80th).
+TEST(Integrator, VerletIsExactInFreeFall) {
+    const Real dx = 0.01;
+    SolverSettings s = freeSettings(dx);
+    s.integrator = Integrator::Verlet;
+    s.gravity = Vec(0.0, -9.81);
+    s.eos.c0 = 0.65;
+    s.domain = {Vec(-1, -100), Vec(1, 1)};
+    ParticleSet ps;
+    ps.add(Vec::Zero(), Vec(0.3, 0.0), 1000.0, 0.1, ParticleType::Fluid);
+    Simulation sim(ps, s);
+    for (int k = 0; k < 100; ++k) sim.step();
+    const Real t = sim.time();
+    const ParticleSet& out = sim.particles();
+    EXPECT_NEAR(out.r[0].y(), -0.5 * 9.81 * t * t, 1e-12 * 9.81 * t * t);
+    EXPECT_NEAR(out.v[0].y(), -9.81 * t, 1e-12 * 9.81 * t);
+    EXPECT_NEAR(out.r[0].x(), 0.3 * t, 1e-12);
+    ASSERT_EQ(out.vPrevious.size(), 1u) << "the history is in use";
 }
 
 namespace {

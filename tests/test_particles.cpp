@@ -37,10 +37,27 @@ TEST(ParticleSet, ReorderPreservesIdFieldPairs) {
 TEST(ParticleSet, EveryFieldHasTheParticleCount) {
     ParticleSet ps;
     ps.resize(17);
-    int fields = 0;
-    ParticleSet::forEachField(ps, [&](std::string_view name, FieldRole, const auto& f) {
-        EXPECT_EQ(f.size(), 17u) << name;
+    int fields = 0, history = 0;
+    ParticleSet::forEachField(ps, [&](std::string_view name, FieldRole role, const auto& f) {
+        EXPECT_EQ(f.size(), role == FieldRole::History ? 0u : 17u)
+            << name << " (a history: empty until used)";
         ++fields;
+        history += role == FieldRole::History;
     });
-    EXPECT_EQ(fields, 20);
+    EXPECT_EQ(fields, 22);
+    EXPECT_EQ(history, 2);
+}
+
+// The Verlet integrator's history, once in use, is sized, reordered and appended to like the state.
+TEST(ParticleSet, HistoryInUseFollowsTheParticles) {
+    ParticleSet ps;
+    for (int i = 0; i < 4; ++i) ps.add(Vec(i, 0), Vec::Zero(), 1000.0, 1.0, ParticleType::Fluid);
+    ps.rhoPrevious = {10.0, 11.0, 12.0, 13.0};
+    ps.vPrevious = {Vec(0, 1), Vec(1, 1), Vec(2, 1), Vec(3, 1)};
+    ps.reorder({3, 1, 2}, false); // drops particle 0
+    EXPECT_EQ(ps.rhoPrevious, (std::vector<Real>{13.0, 11.0, 12.0}));
+    EXPECT_EQ(ps.vPrevious[0], Vec(3, 1));
+    ps.add(Vec(9, 0), Vec::Zero(), 1000.0, 1.0, ParticleType::Fluid);
+    ASSERT_EQ(ps.rhoPrevious.size(), 4u);
+    EXPECT_EQ(ps.rhoPrevious[3], 0.0);
 }

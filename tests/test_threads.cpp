@@ -81,6 +81,13 @@ TEST(Threads, DensityDiffusionGivesBitwiseIdenticalParticles) {
     expectBitwiseIdentical(o);
 }
 
+// The Verlet integrator (its history carried through every reorder; Euler steps after each filter).
+TEST(Threads, VerletIntegratorGivesBitwiseIdenticalParticles) {
+    cases::RunOverrides o;
+    o.integrator = Integrator::Verlet;
+    expectBitwiseIdentical(o);
+}
+
 // The pair terms in single precision, with the transom's walls and shift (the packed records, float lane
 // sums).
 TEST(Threads, SinglePrecisionPairTermsGiveBitwiseIdenticalParticles) {

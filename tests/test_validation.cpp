@@ -76,8 +76,12 @@ INSTANTIATE_TEST_SUITE_P(Validation, HydrostaticTank,
 // relative front error of 5-14% on this case (they run ahead of the experiment), and digitisations
 // differ by 5-10%; we require RMS relative error <= 15%. Front speed: within [1.2, 2.0] (2.0 = Ritter's
 // ideal bound 2 sqrt(gH); the experiment fits 1.32).
-TEST(Validation, DamBreakFrontAgainstMartinMoyce) {
-    const fs::path dir = runDefault("dam_break");
+class DamBreak : public ::testing::TestWithParam<Integrator> {};
+
+TEST_P(DamBreak, FrontAgainstMartinMoyce) {
+    cases::RunOverrides o;
+    o.integrator = GetParam();
+    const fs::path dir = runDefault("dam_break", o, "_" + toString(GetParam()));
     std::vector<cases::FrontSample> series;
     for (const auto& row : readCsv(dir / "front.csv")) series.push_back({row[0], row[1]});
     const cases::FrontComparison c = cases::compareWithMartinMoyce(series);
@@ -89,3 +93,10 @@ TEST(Validation, DamBreakFrontAgainstMartinMoyce) {
     EXPECT_GE(c.frontSpeed, 1.2);
     EXPECT_LE(c.frontSpeed, 2.0);
 }
+
+// The paper's predictor-corrector, and Verlet's one evaluation a step against the same bounds.
+INSTANTIATE_TEST_SUITE_P(EveryIntegrator, DamBreak,
+                         ::testing::Values(Integrator::PredictorCorrector, Integrator::Verlet),
+                         [](const auto& info) {
+                             return info.param == Integrator::Verlet ? "Verlet" : "PredictorCorrector";
+                         });

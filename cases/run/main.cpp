@@ -172,6 +172,13 @@ int main(int argc, char** argv) {
     auto* c0f = app.add_option("--c0-factor", o.c0Factor, "c0 / the case's reference speed [-]; default 10");
     c0->excludes(c0f);
     app.add_option("--cfl", o.cfl, "Courant number of the Monaghan & Kos time step [-]; default 0.2");
+    app.add_option(
+           "--integrator", o.integrator,
+           "Time integration: predictor-corrector (the paper's, eqs. 13-15: two rates evaluations a "
+           "step) or verlet (one evaluation a step: v and rho advance over 2 dt from the step before's, "
+           "r by dt v + dt^2 a / 2, and a plain Euler step every 40 steps and after each density filter; "
+           "DualSPHysics' scheme, scripts/benchmark/README.md); default predictor-corrector")
+        ->transform(sph::cases::choiceOf(sph::integratorsByName()));
     app.add_option("--eps", o.eps, "XSPH coefficient epsilon [-], 0 = XSPH off; default 0.5");
     const std::map<std::string, sph::ViscosityModel> viscosityNames{
         {"artificial", sph::ViscosityModel::Artificial}, {"none", sph::ViscosityModel::None}};

@@ -105,6 +105,7 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "boundary-viscosity = " << num(s.boundaryViscosity) << "\n";
     out << "c0 = " << num(s.eos.c0) << "\n";
     out << "cfl = " << num(s.cfl) << "\n";
+    out << "integrator = \"" << toString(s.integrator) << "\"\n";
     out << "eps = " << num(s.eps) << "\n";
     out << "xsph-walls = \"" << (s.xsphAgainstWalls ? "on" : "off") << "\"\n";
     out << "filter-interval = " << s.filterInterval << "\n";

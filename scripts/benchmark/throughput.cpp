@@ -149,6 +149,12 @@ int main(int argc, char** argv) {
                    "The symmetric pass's pair terms in double or single precision [default double, the "
                    "solver's]; the CSV's case gets /single")
         ->transform(CLI::CheckedTransformer(pairPrecisionByName(), CLI::ignore_case));
+    Integrator integrator = Integrator::PredictorCorrector;
+    app.add_option(
+           "--integrator", integrator,
+           "predictor-corrector (the paper's, the solver's default) or verlet (one rates pass a step) "
+           "[default predictor-corrector]; the CSV's case gets /verlet")
+        ->transform(CLI::CheckedTransformer(integratorsByName(), CLI::ignore_case));
     CLI11_PARSE(app, argc, argv);
 
     try {
@@ -159,6 +165,8 @@ int main(int argc, char** argv) {
         setup.settings.pairPrecision = precision;
         std::string label = rowLabel(caseName, walls, pairLoop);
         if (pairLoop == PairLoop::Symmetric && precision == PairPrecision::Single) label += "/single";
+        setup.settings.integrator = integrator;
+        if (integrator == Integrator::Verlet) label += "/verlet";
         const int threads = omp_get_max_threads();
         const int n = setup.particles.size();
         const std::vector<io::OutputField> fields = setup.outputFields;
