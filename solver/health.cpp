@@ -89,13 +89,15 @@ std::string describe(const HealthReport& h, const SolverSettings& s, Real maxSpe
         w << " at particle " << h.id << " (x = " << h.position.x() << ", y = " << h.position.y() << " m)";
         return w.str();
     };
-    const bool cflHigh = s.cfl > 0.3;
+    // The dam break's limits (solver/README.md): 0.3 with the predictor-corrector, 0.8 with Verlet.
+    const Real stableCfl = s.integrator == Integrator::Verlet ? 0.8 : 0.3;
+    const bool cflHigh = s.cfl > stableCfl;
     // Weak compressibility needs c0 well above the flow speed (Mach < 0.1-0.2) and above the hydrostatic
     // speed sqrt(g H) of the domain's height.
     const Real height = s.domain.hi.y() - s.domain.lo.y();
     const bool c0Low = maxSpeed > 0.2 * s.eos.c0 || s.eos.c0 < 3.0 * std::sqrt(s.gravity.norm() * height);
     std::ostringstream cfl;
-    cfl << "CFL too large (" << s.cfl << ", stable up to about 0.3)";
+    cfl << "CFL too large (" << s.cfl << ", stable up to about " << stableCfl << ")";
     std::ostringstream speeds;
     speeds.precision(3);
     speeds << "max |v| = " << maxSpeed << " m/s, c0 = " << s.eos.c0 << " m/s";

@@ -80,6 +80,15 @@ TEST(Health, DescriptionNamesTheLikelyCause) {
     f.s.gravity = Vec::Zero();
     f.s.cfl = 1.0;
     EXPECT_NE(describe(h, f.s, 1.0).find("CFL too large"), std::string::npos) << describe(h, f.s, 1.0);
+    // Verlet runs the dam break stably to CFL 0.8: a CFL of 0.5 is not what it blames there.
+    f.s.cfl = 0.5;
+    EXPECT_NE(describe(h, f.s, 1.0).find("CFL too large (0.5, stable up to about 0.3)"), std::string::npos);
+    f.s.integrator = Integrator::Verlet;
+    EXPECT_EQ(describe(h, f.s, 1.0).find("CFL too large"), std::string::npos) << describe(h, f.s, 1.0);
+    f.s.cfl = 1.0;
+    EXPECT_NE(describe(h, f.s, 1.0).find("stable up to about 0.8"), std::string::npos)
+        << describe(h, f.s, 1.0);
+    f.s.integrator = Integrator::PredictorCorrector;
     f.s.cfl = 0.2;
     EXPECT_NE(describe(h, f.s, 5.0).find("c0 too low"), std::string::npos) << describe(h, f.s, 5.0);
     const std::string quiet = describe(h, f.s, 1.0);
