@@ -15,7 +15,7 @@ struct StepProfile {
     double shifting = 0.0;     // particle shifting (its free-surface test and the shift)
     double channel = 0.0;      // an open channel's exchange of particles, damping and stream hold
     double filter = 0.0;       // MLS density filter
-    long rateEvaluations = 0;  // rates passes (two per step)
+    long rateEvaluations = 0;  // rates passes (two per step; one with Verlet)
 
     // The seconds spent since `start`, an earlier copy of this profile.
     StepProfile since(const StepProfile& start) const {

@@ -177,7 +177,8 @@ int main(int argc, char** argv) {
         for (int i = 0; i < warmup; ++i) sim.step();
 
         // Timed blocks: wall time and the profile of each.
-        std::vector<double> wall, grid, derived, wallP, rates, timeStep, integration, shifting, filter;
+        std::vector<double> wall, grid, derived, wallP, rates, timeStep, integration, shifting, filter,
+            passes;
         for (int r = 0; r < repeats; ++r) {
             const StepProfile p0 = sim.profile();
             const auto t0 = Clock::now();
@@ -192,13 +193,14 @@ int main(int argc, char** argv) {
             integration.push_back(p1.integration - p0.integration);
             shifting.push_back(p1.shifting - p0.shifting);
             filter.push_back(p1.filter - p0.filter);
+            passes.push_back(static_cast<double>(p1.rateEvaluations - p0.rateEvaluations));
         }
         // The stepping's own memory: the set-up (case, simulation) and the steps, before the term timings
         // and the frame below add theirs.
         const double stepBytesPerParticle = (peakResidentBytes() - rssBefore) / n;
         const double tBlock = median(wall);
         const double tRates = median(rates);
-        const double evaluations = 2.0 * steps;
+        const double evaluations = median(passes); // rates passes per block: 2 a step, Verlet's 1
 
         // Pairs of the rates pass: fluid particles, and boundary particles where they take continuity.
         const ParticleSet& ps = sim.particles();
