@@ -101,11 +101,11 @@ TEST(TransomValidation, WetTransomAndRegimeOrderAtSixParticlesPerDraft) {
 // The regime's order in the default tank, the held channel, at T/dx = 6 in the regime map's layout (2
 // lambda0 of travel before a window of 1 lambda0; cases/transom/README.md, "The held channel at T/dx =
 // 6"): Fn_T = 1.5 against 2.5, side by side, one thread each, about 40 minutes (2.5's run). Its runs take
-// the map's options (the map, 2026-12-21: dry 39% (halves 7%, 71%) and 100% (100%, 100%); this test not
-// yet run). Bound: drier at 2.5 beyond the window's error (Peltonen et al. 2021: wet at 1.75, critical
-// at 2.66; Vanden-Broeck 1980: steady dry-transom flow only above about 2.2); the model's 1.5 is dry a
-// good part of the time where the LES's is wet, which the same README puts down to the resolution. The
-// bottom stays wetted at both (issue 19, item 1).
+// the map's options (the map, 2026-12-21: dry 39% (halves 7%, 71%) and 100% (100%, 100%); the test,
+// session 28: the same, passed in 43 minutes). Bound: drier at 2.5 beyond the window's error (Peltonen et al.
+// 2021: wet at 1.75, critical at 2.66; Vanden-Broeck 1980: steady dry-transom flow only above about 2.2); the
+// model's 1.5 is dry a good part of the time where the LES's is wet, which the same README puts down to the
+// resolution. The bottom stays wetted at both (issue 19, item 1).
 TEST(TransomValidation, RegimeOrderInTheHeldChannelAtSixParticlesPerDraft) {
     const auto mapPoint = [](double froude) {
         TransomParams p;
