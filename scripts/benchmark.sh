@@ -58,19 +58,26 @@ done
 bench transom_fn2.5 "${sizes[-1]}" --boundary dynamic --boundary-floor on --wall-repulsion 0
 
 # Levers, each as an interleaved A/B at the largest size on 2 threads (the machine drifts by up to 40%
-# over minutes, so only a ratio measured this way is trusted): OUT/levers.csv, and the medians and ratio.
-ab_csv="$out/levers.csv"
-rm -f "$ab_csv"
+# over minutes, so only a ratio measured this way is trusted): OUT/levers*.csv, and the medians and ratio.
 ab_rounds=$([[ $quick == 1 ]] && echo 1 || echo 3)
 ab_entry=${sizes[-1]}
-for round in $(seq "$ab_rounds"); do
-    for loop in gather symmetric; do
-        echo "benchmark: A/B round $round, --pair-loop $loop" >&2
-        OMP_NUM_THREADS=2 OMP_PROC_BIND=true "$exe" --case transom_fn2.5 --particles "${ab_entry%%:*}" \
-            --steps "${ab_entry##*:}" --warmup "$warmup" --repeats "$repeats" --csv "$ab_csv" --pair-loop "$loop" > /dev/null
+# ab CSV OPTION A B [ARGS...]: rounds of OPTION A then OPTION B, each one run of the transom.
+ab() {
+    local csv=$1 option=$2 a=$3 b=$4
+    shift 4
+    rm -f "$csv"
+    for round in $(seq "$ab_rounds"); do
+        for value in "$a" "$b"; do
+            echo "benchmark: A/B round $round, $option $value $*" >&2
+            OMP_NUM_THREADS=2 OMP_PROC_BIND=true "$exe" --case transom_fn2.5 --particles "${ab_entry%%:*}" \
+                --steps "${ab_entry##*:}" --warmup "$warmup" --repeats "$repeats" --csv "$csv" "$option" "$value" \
+                "$@" > /dev/null
+        done
     done
-done
-awk -F, '
+}
+# ab_summary CSV CASE_A CASE_B TITLE: the medians of each side and the ratio of the step rates.
+ab_summary() {
+    awk -F, -v a="$2" -v b="$3" -v title="$4" '
 NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
 { k = $col["case"]; n[k]++; pss[k, n[k]] = $col["particle_steps_per_s"]; ns[k, n[k]] = $col["ns_per_pair_core"] }
 function med(arr, k, m,   i, j, t, v) {
@@ -79,12 +86,18 @@ function med(arr, k, m,   i, j, t, v) {
     return m % 2 ? v[(m + 1) / 2] : (v[m / 2] + v[m / 2 + 1]) / 2
 }
 END {
-    a = "transom_fn2.5/gather"; b = "transom_fn2.5"
-    printf "lever: each pair once and one neighbour list per step (transom, 2 threads, %d interleaved runs each)\n", n[b]
-    printf "  gather:    %.3g particle-steps/s, %.2f ns/pair/core (medians)\n", med(pss, a, n[a]), med(ns, a, n[a])
-    printf "  symmetric: %.3g particle-steps/s, %.2f ns/pair/core (medians)\n", med(pss, b, n[b]), med(ns, b, n[b])
+    printf "lever: %s (transom, 2 threads, %d interleaved runs each)\n", title, n[b]
+    printf "  %-30s %.3g particle-steps/s, %.2f ns/pair/core (medians)\n", a ":", med(pss, a, n[a]), med(ns, a, n[a])
+    printf "  %-30s %.3g particle-steps/s, %.2f ns/pair/core (medians)\n", b ":", med(pss, b, n[b]), med(ns, b, n[b])
     printf "  speed-up of the step: %.2f\n", med(pss, b, n[b]) / med(pss, a, n[a])
-}' "$ab_csv" | tee "$out/levers.txt"
+}' "$1"
+}
+ab "$out/levers.csv" --pair-loop gather symmetric
+ab_summary "$out/levers.csv" transom_fn2.5/gather transom_fn2.5 \
+    "each pair once and one neighbour list per step" | tee "$out/levers.txt"
+ab "$out/levers_integrator.csv" --integrator predictor-corrector verlet --pair-precision single
+ab_summary "$out/levers_integrator.csv" transom_fn2.5/single transom_fn2.5/single/verlet \
+    "one rates pass a step, Verlet against the predictor-corrector (float pairs)" | tee -a "$out/levers.txt"
 
 # The table: one line per case and size, the 2-thread figures with the speed-up over 1 thread.
 awk -F, '

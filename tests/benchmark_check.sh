@@ -31,8 +31,12 @@ END {
     exit bad
 }' "$csv"
 grep -q "speed-up" "$out/benchmark_table.txt" || { echo "no table"; exit 1; }
-# The levers' A/B: one gather and one symmetric row, and their ratio.
+# The levers' A/Bs: one gather and one symmetric row, one predictor-corrector and one Verlet row, and
+# their ratios.
 [ "$(grep -c '^transom_fn2.5/gather,' "$out/levers.csv")" -eq 1 ] &&
     [ "$(grep -c '^transom_fn2.5,' "$out/levers.csv")" -eq 1 ] || { echo "levers.csv lacks its A/B rows"; exit 1; }
-grep -q "speed-up of the step: [0-9]" "$out/levers.txt" || { echo "no lever ratio"; exit 1; }
+[ "$(grep -c '^transom_fn2.5/single,' "$out/levers_integrator.csv")" -eq 1 ] &&
+    [ "$(grep -c '^transom_fn2.5/single/verlet,' "$out/levers_integrator.csv")" -eq 1 ] ||
+    { echo "levers_integrator.csv lacks its A/B rows"; exit 1; }
+[ "$(grep -c "speed-up of the step: [0-9]" "$out/levers.txt")" -eq 2 ] || { echo "no lever ratios"; exit 1; }
 echo "benchmark quick mode: ok ($csv)"
