@@ -52,10 +52,10 @@ TEST(Integrator, ConvergesAtSecondOrder) {
     EXPECT_NEAR(orderV, 2.0, 0.3) << "velocity errors " << coarse.second << " -> " << fine.second;
 }
 
-// Verlet's v^{n+1} = v^{n-1} + 2 dt a^n is second order too; its Euler steps (the first, one every 40)
-// each add a local error of order dt^2, so over a fixed time their share of the error falls only as dt.
-// At these step counts (one Euler step in 40 steps, two in 80) the observed orders are printed and must
-// be above 1.5 (1 would be a first-order scheme).
+// Verlet's v^{n+1} = v^{n-1} + 2 dt a^n is second order too; its Euler steps (the first, one after each
+// density filter, every 30 steps here, and one every 40) each add a local error of order dt^2, so over a
+// fixed time their share of the error falls only as dt. At these step counts (2 Euler steps in 40 steps,
+// 4 in 80) the observed orders are printed and must be above 1.5 (1 would be a first-order scheme).
 TEST(Integrator, VerletConvergesAboveFirstOrder) {
     const auto coarse = rampError(0.4, 40, Integrator::Verlet);
     const auto fine = rampError(0.2, 80, Integrator::Verlet);
@@ -71,7 +71,8 @@ TEST(Integrator, VerletConvergesAboveFirstOrder) {
 
 // Under constant gravity both of Verlet's updates are exact (r^{n+1} = r^n + dt v^n + dt^2 g / 2,
 // v^{n+1} = v^{n-1} + 2 dt g, and the Euler step's v^n + dt g): a lone particle falls as y = g t^2 / 2 to
-// round-off over 100 steps, through its Euler steps (the first, the 40th, the 80th).
+// round-off over 100 steps, through its Euler steps (the first, after each filter every 30 steps, every
+// 40th).
 TEST(Integrator, VerletIsExactInFreeFall) {
     const Real dx = 0.01;
     SolverSettings s = freeSettings(dx);
