@@ -171,7 +171,7 @@ void Simulation::step() {
     rebuildGrid(false);
     updateDerived(time_);
     const bool verlet = settings_.integrator == Integrator::Verlet;
-    if (!verlet) saveStepStart();
+    saveStepStart(); // Verlet's too: the health monitor's last good state is the step's start
 
     evaluateRates(time_);
     Real dt;

@@ -103,11 +103,15 @@ INSTANTIATE_TEST_SUITE_P(AllCases, CaseSmoke, ::testing::ValuesIn([] {
                          }()));
 
 // A run far above the CFL limit is stopped by the health monitor with one line naming the cause; the
-// series written before stays readable, ends with the last good state, and the failing state is kept.
-TEST(UnstableRun, IsStoppedWithTheCauseAndLeavesAReadableSeries) {
+// series written before stays readable, ends with the last good state (the failing step's start), and
+// the failing state is kept. With either integrator (Verlet keeps the step's start too).
+class UnstableRun : public ::testing::TestWithParam<Integrator> {};
+
+TEST_P(UnstableRun, IsStoppedWithTheCauseAndLeavesAReadableSeries) {
     cases::RunOverrides o;
     o.resolution = 10;
     o.cfl = 3.0;
+    o.integrator = GetParam();
     o.endTime = 0.5;
     cases::CaseSetup setup = cases::findCase("dam_break")->make(o);
     const int particles = setup.particles.size();
@@ -130,12 +134,20 @@ TEST(UnstableRun, IsStoppedWithTheCauseAndLeavesAReadableSeries) {
     ASSERT_NE(collection, nullptr);
     const int frames = collection->GetNumberOfNestedElements();
     EXPECT_GE(frames, 2); // the initial frame and the last good state
+    std::vector<double> widths;
     for (int k = 0; k < frames; ++k) {
         vtkNew<vtkXMLUnstructuredGridReader> reader;
         reader->SetFileName((dir / collection->GetNestedElement(k)->GetAttribute("file")).string().c_str());
         reader->Update();
         EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), particles) << "frame " << k;
+        double bounds[6];
+        reader->GetOutput()->GetBounds(bounds);
+        widths.push_back(bounds[1] - bounds[0]);
     }
+    ASSERT_GE(widths.size(), 2u);
+    // The tank's walls do not move: a state read from anything but the step's start (zeros, or the
+    // blown-up particles) spans another width.
+    EXPECT_EQ(widths.back(), widths.front()) << "the last good state spans the walls as the first frame";
     root->Delete();
     int failureFrames = 0;
     for (const auto& entry : fs::directory_iterator(dir)) {
@@ -148,3 +160,9 @@ TEST(UnstableRun, IsStoppedWithTheCauseAndLeavesAReadableSeries) {
     }
     EXPECT_EQ(failureFrames, 1);
 }
+
+INSTANTIATE_TEST_SUITE_P(EveryIntegrator, UnstableRun,
+                         ::testing::Values(Integrator::PredictorCorrector, Integrator::Verlet),
+                         [](const auto& info) {
+                             return info.param == Integrator::Verlet ? "Verlet" : "PredictorCorrector";
+                         });
