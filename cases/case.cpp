@@ -81,6 +81,7 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     SolverSettings& s = setup.settings;
     if (o.scheme) setup.scheme = *o.scheme;
     if (setup.scheme == Scheme::Paper) {
+        s.integrator = Integrator::PredictorCorrector;
         s.boundary = BoundaryModel::Dynamic;
         s.boundaryDensityFloor = true;
         s.boundaryViscosity = 1.0;

@@ -27,9 +27,9 @@ namespace sph::cases {
 // A set of physics choices applied together, before the single options that refine them.
 enum class Scheme {
     Case,  // the case's own choices (the transom's: cases/transom/README.md)
-    Paper, // the paper's model: dynamic boundary particles with density >= rho0, the artificial viscosity
-           // against walls as between fluid particles (no-slip), no wall repulsion, no particle shifting, no
-           // density diffusion, no tensile instability control
+    Paper, // the paper's model: the predictor-corrector, dynamic boundary particles with density >= rho0,
+           // the artificial viscosity against walls as between fluid particles (no-slip), no wall
+           // repulsion, no particle shifting, no density diffusion, no tensile instability control
 };
 std::string toString(Scheme s);
 // Every scheme by its toString name, for the command line.

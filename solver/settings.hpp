@@ -40,8 +40,9 @@ enum class PairLoop { Symmetric, Gather };
 // in double) or double.
 enum class PairPrecision { Single, Double };
 
-// The time integration (solver/simulation.hpp): the paper's predictor-corrector (two rates evaluations a
-// step), or Verlet's (one: v and rho from the step before's over 2 dt, DualSPHysics' scheme).
+// The time integration (solver/simulation.hpp): Verlet's (one rates evaluation a step: v and rho from the
+// step before's over 2 dt, DualSPHysics' scheme; the default), or the paper's predictor-corrector (two;
+// --scheme paper's).
 enum class Integrator { PredictorCorrector, Verlet };
 
 // What particle shifting does within the kernel support of the free surface (solver/particle_shifting.hpp).
@@ -61,7 +62,7 @@ struct SolverSettings {
     // Whether wall and body particles take part in a fluid particle's XSPH mean (the paper's, METHOD.md);
     // off, the fluid's transport velocity is not drawn toward the walls' (consistent with free-slip walls).
     bool xsphAgainstWalls = true;
-    Integrator integrator = Integrator::PredictorCorrector;
+    Integrator integrator = Integrator::Verlet;
     Real cfl = 0.2;                // Courant number of the Monaghan & Kos time step [-]
     int filterInterval = 30;       // MLS density filter every N steps; 0 = off
     Vec gravity = Vec(0.0, -9.81); // [m/s^2]

@@ -125,7 +125,9 @@ TEST(Checkpoint, ResumedTransomRunWritesTheSameFilesAsOneRunThrough) {
 // once, and a column of the inflow's enters (and one of the outflow's leaves) about every 56 steps, the
 // first between steps 22 and 36 (the frames' counts of fluid and buffer particles), the next after 80.
 // The stream hold asks 5% more of the water than it has, so that the stream's correction moves on both
-// sides of the checkpoint too.
+// sides of the checkpoint too. The Verlet integrator's (the default's) history, v and rho of the step
+// before, is part of the state: resumed at step 45, not an Euler step (those come every 40 steps and after
+// each density filter, every 30), so a history lost in the checkpoint would change the run.
 TEST(Checkpoint, ResumedChannelRunWritesTheSameFilesAsOneRunThrough) {
     expectResumeReproducesTheRun(
         "channel",
@@ -137,15 +139,14 @@ TEST(Checkpoint, ResumedChannelRunWritesTheSameFilesAsOneRunThrough) {
         45);
 }
 
-// The Verlet integrator's history (v and rho of the step before) is part of the state: resumed at step
-// 45, not an Euler step (those come every 40 steps and after each density filter, every 30), so a
-// history lost in the checkpoint would change the run. In the channel, where particles enter and leave.
-TEST(Checkpoint, ResumedVerletChannelRunWritesTheSameFilesAsOneRunThrough) {
+// The predictor-corrector (--scheme paper's), whose state has no history: in the channel, where
+// particles enter and leave.
+TEST(Checkpoint, ResumedPredictorCorrectorChannelRunWritesTheSameFilesAsOneRunThrough) {
     expectResumeReproducesTheRun(
-        "channel_verlet",
+        "channel_predictor_corrector",
         [] {
             cases::CaseSetup setup = shortTransom(0.02, cases::Tank::Channel);
-            setup.settings.integrator = Integrator::Verlet;
+            setup.settings.integrator = Integrator::PredictorCorrector;
             return setup;
         },
         45);

@@ -80,7 +80,9 @@ TEST(Health, DescriptionNamesTheLikelyCause) {
     f.s.gravity = Vec::Zero();
     f.s.cfl = 1.0;
     EXPECT_NE(describe(h, f.s, 1.0).find("CFL too large"), std::string::npos) << describe(h, f.s, 1.0);
-    // Verlet runs the dam break stably to CFL 0.8: a CFL of 0.5 is not what it blames there.
+    // Verlet runs the dam break stably to CFL 0.8: a CFL of 0.5 is not what it blames there; the
+    // predictor-corrector does (stable to about 0.3).
+    f.s.integrator = Integrator::PredictorCorrector;
     f.s.cfl = 0.5;
     EXPECT_NE(describe(h, f.s, 1.0).find("CFL too large (0.5, stable up to about 0.3)"), std::string::npos);
     f.s.integrator = Integrator::Verlet;

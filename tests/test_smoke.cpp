@@ -72,10 +72,12 @@ TEST_P(CaseSmoke, RunsAFewStepsAndWritesAReadableSeries) {
     EXPECT_NEAR(previous, summary.simulatedTime, 1e-12);
     root->Delete();
 
-    // Where the time went: two rates passes a step, and shares of the process's time that neither overlap
+    // Where the time went: one rates pass a step with Verlet (the default), two with the
+    // predictor-corrector, and shares of the process's time that neither overlap
     // nor leave a gap (each phase timed once; "the rest" the remainder), so they add up to 100% within
     // the printing: each of the line's twelve shares is printed to 0.05% or, below 0.05%, left out.
-    EXPECT_EQ(summary.profile.rateEvaluations, 2 * summary.steps);
+    const int passes = setup.settings.integrator == Integrator::Verlet ? 1 : 2;
+    EXPECT_EQ(summary.profile.rateEvaluations, passes * summary.steps);
     EXPECT_GT(summary.profile.rates, 0.0);
     EXPECT_LE(summary.profile.total() + summary.monitorSeconds + summary.processOutputSeconds,
               summary.processSeconds);

@@ -81,10 +81,11 @@ TEST(Threads, DensityDiffusionGivesBitwiseIdenticalParticles) {
     expectBitwiseIdentical(o);
 }
 
-// The Verlet integrator (its history carried through every reorder; Euler steps after each filter).
-TEST(Threads, VerletIntegratorGivesBitwiseIdenticalParticles) {
+// The predictor-corrector (--scheme paper's; the default Verlet's history, carried through every reorder,
+// is in every other test here).
+TEST(Threads, PredictorCorrectorGivesBitwiseIdenticalParticles) {
     cases::RunOverrides o;
-    o.integrator = Integrator::Verlet;
+    o.integrator = Integrator::PredictorCorrector;
     expectBitwiseIdentical(o);
 }
 

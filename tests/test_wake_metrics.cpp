@@ -276,8 +276,9 @@ TEST(Transom, ShiftingFollowsTheSoundSpeedAndTheCourantNumber) {
     EXPECT_NEAR(makeTransomSetup(p, c0, "transom_fn2.5").settings.shifting, 0.04, 1e-12);
 }
 
-// --scheme paper sets the paper's model (dynamic boundary particles floored at rho0, no-slip walls, no
-// repulsion, no shifting) over the case's choices; single options given with it refine it.
+// --scheme paper sets the paper's model (the predictor-corrector, dynamic boundary particles floored at
+// rho0, no-slip walls, no repulsion, no shifting) over the case's choices; single options given with it
+// refine it.
 TEST(Transom, PaperSchemeAndItsRefinements) {
     TransomParams p;
     p.froude = 2.5;
@@ -286,6 +287,7 @@ TEST(Transom, PaperSchemeAndItsRefinements) {
     o.scheme = Scheme::Paper;
     const CaseSetup paper = makeTransomSetup(p, o, "transom_fn2.5");
     EXPECT_EQ(paper.scheme, Scheme::Paper);
+    EXPECT_EQ(paper.settings.integrator, Integrator::PredictorCorrector);
     EXPECT_EQ(paper.settings.boundary, BoundaryModel::Dynamic);
     EXPECT_TRUE(paper.settings.boundaryDensityFloor);
     EXPECT_EQ(paper.settings.boundaryViscosity, 1.0);
@@ -294,12 +296,15 @@ TEST(Transom, PaperSchemeAndItsRefinements) {
     EXPECT_EQ(paper.settings.shiftingMaxPressure, std::numeric_limits<double>::infinity());
     EXPECT_EQ(paper.settings.alpha, 0.02);
     EXPECT_EQ(makeTransomSetup(p, RunOverrides{}, "transom_fn2.5").scheme, Scheme::Case);
+    EXPECT_EQ(makeTransomSetup(p, RunOverrides{}, "transom_fn2.5").settings.integrator, Integrator::Verlet);
     o.shifting = 0.08;
+    o.integrator = Integrator::Verlet;
     o.boundary = BoundaryModel::PressureExtrapolation;
     const CaseSetup refined = makeTransomSetup(p, o, "transom_fn2.5");
     EXPECT_DOUBLE_EQ(refined.settings.shifting, 0.08);
     EXPECT_EQ(refined.settings.boundary, BoundaryModel::PressureExtrapolation);
     EXPECT_TRUE(refined.settings.boundaryDensityFloor);
+    EXPECT_EQ(refined.settings.integrator, Integrator::Verlet);
 }
 
 // The averaging window: 3 lambda0 of travel below Fn_T = 2.25 (an intermittently wet transom), 2 above,

@@ -174,10 +174,11 @@ int main(int argc, char** argv) {
     app.add_option("--cfl", o.cfl, "Courant number of the Monaghan & Kos time step [-]; default 0.2");
     app.add_option(
            "--integrator", o.integrator,
-           "Time integration: predictor-corrector (the paper's, eqs. 13-15: two rates evaluations a "
-           "step) or verlet (one evaluation a step: v and rho advance over 2 dt from the step before's, "
-           "r by dt v + dt^2 a / 2, and a plain Euler step every 40 steps and after each density filter; "
-           "DualSPHysics' scheme, scripts/benchmark/README.md); default predictor-corrector")
+           "Time integration: verlet (one rates evaluation a step: v and rho advance over 2 dt from the "
+           "step before's, r by dt v + dt^2 a / 2, and a plain Euler step every 40 steps and after each "
+           "density filter; DualSPHysics' scheme, scripts/benchmark/README.md) or predictor-corrector "
+           "(the paper's, eqs. 13-15: two rates evaluations a step); default verlet, with --scheme paper "
+           "predictor-corrector")
         ->transform(sph::cases::choiceOf(sph::integratorsByName()));
     app.add_option("--eps", o.eps, "XSPH coefficient epsilon [-], 0 = XSPH off; default 0.5");
     const std::map<std::string, sph::ViscosityModel> viscosityNames{

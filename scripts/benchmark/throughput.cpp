@@ -146,14 +146,16 @@ int main(int argc, char** argv) {
         ->transform(CLI::CheckedTransformer(pairLoops, CLI::ignore_case));
     PairPrecision precision = PairPrecision::Double;
     app.add_option("--pair-precision", precision,
-                   "The symmetric pass's pair terms in double or single precision [default double, the "
-                   "solver's]; the CSV's case gets /single")
+                   "The symmetric pass's pair terms in double or single precision [default double, as "
+                   "the tables before single was the solver's; the solver's default is single]; the CSV's "
+                   "case gets /single")
         ->transform(CLI::CheckedTransformer(pairPrecisionByName(), CLI::ignore_case));
     Integrator integrator = Integrator::PredictorCorrector;
     app.add_option(
            "--integrator", integrator,
-           "predictor-corrector (the paper's, the solver's default) or verlet (one rates pass a step) "
-           "[default predictor-corrector]; the CSV's case gets /verlet")
+           "predictor-corrector (the paper's, two rates passes a step) or verlet (one, the solver's "
+           "default) [default predictor-corrector, as the tables before verlet was the solver's]; the "
+           "CSV's case gets /verlet")
         ->transform(CLI::CheckedTransformer(integratorsByName(), CLI::ignore_case));
     CLI11_PARSE(app, argc, argv);
 
