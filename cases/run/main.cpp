@@ -125,9 +125,10 @@ int main(int argc, char** argv) {
            "--scheme", o.scheme,
            "Physics choices applied together, before the single options below that refine them: "
            "case (the case's own; the transom's: walls that hold suction with a repulsion, free "
-           "slip, particle shifting, alpha 0.01) or paper (the paper's model: dynamic boundary "
-           "particles with density >= rho0, no-slip walls, no wall repulsion, no particle "
-           "shifting, no density diffusion, no tension control; the transom's alpha 0.02); default case")
+           "slip, particle shifting, alpha 0.01; Verlet's integrator) or paper (the paper's model: "
+           "the predictor-corrector, dynamic boundary particles with density >= rho0, no-slip walls, "
+           "no wall repulsion, no particle shifting, no density diffusion, no tension control; the "
+           "transom's alpha 0.02); default case")
         ->transform(sph::cases::choiceOf(sph::cases::schemesByName()));
     app.add_option("--alpha", o.alpha,
                    "Artificial viscosity coefficient alpha [-]; default: the case's (transom 0.01, dam break "
