@@ -94,6 +94,16 @@ void HalfNeighborList::buildBands(const CellGrid& grid) {
         if (start - bandStart_.back() >= target && start < points_) bandStart_.push_back(start);
     }
     bandStart_.push_back(points_);
+    const int bands = numBands();
+    std::vector<long> work(bands, 0);
+    for (int k = 0; k < bands; ++k)
+        for (int a = bandBegin(k); a < bandEnd(k); ++a) work[k] += count(a);
+    for (int colour = 0; colour < 2; ++colour) {
+        std::vector<int>& order = bandsByWork_[colour];
+        order.clear();
+        for (int k = colour; k < bands; k += 2) order.push_back(k);
+        std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return work[i] > work[j]; });
+    }
 }
 
 } // namespace sph::neighbors

@@ -36,6 +36,10 @@ class HalfNeighborList {
     int numBands() const { return static_cast<int>(bandStart_.size()) - 1; }
     int bandBegin(int k) const { return bandStart_[k]; }
     int bandEnd(int k) const { return bandStart_[k + 1]; }
+    // The bands of one colour (0: even, 1: odd), the most pairs first (ties: the lower band first): handed
+    // to threads in this order, the last band taken is a light one, so the threads finish together. Within
+    // a colour no two bands write one point, so the order changes no sum.
+    const std::vector<int>& bandsByWork(int colour) const { return bandsByWork_[colour]; }
 
   private:
     // Points are listed in chunks of fixed size, each built by one thread into its own array.
@@ -49,6 +53,7 @@ class HalfNeighborList {
     int points_ = 0;
     std::vector<Chunk> chunks_;
     std::vector<int> bandStart_;
+    std::vector<int> bandsByWork_[2];
 };
 
 } // namespace sph::neighbors

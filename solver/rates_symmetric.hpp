@@ -138,11 +138,12 @@ void computeRatesSymmetric(ParticleSet& ps, const neighbors::HalfNeighborList& l
     const auto src = PairSources<T>::of(ps, records, prm, kernel);
     const auto constants = TermConstants<T>::of(prm);
     const RateTargets out = RateTargets::of(ps);
-    const int bands = list.numBands();
     for (int colour = 0; colour < 2; ++colour) {
+        const std::vector<int>& bands = list.bandsByWork(colour);
+        const int count = static_cast<int>(bands.size());
 #pragma omp parallel for schedule(dynamic, 1)
-        for (int k = colour; k < bands; k += 2)
-            for (int a = list.bandBegin(k); a < list.bandEnd(k); ++a)
+        for (int i = 0; i < count; ++i)
+            for (int a = list.bandBegin(bands[i]); a < list.bandEnd(bands[i]); ++a)
                 visitPairsOf<T, Kernel, FluidTerms>(src, constants, out, kernel, list, a);
     }
 #pragma omp parallel for schedule(static)

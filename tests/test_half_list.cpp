@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 
@@ -104,4 +105,36 @@ TEST(HalfNeighborList, BandsAreWholeRowsAndPairsReachOnlyTheNextBand) {
             const int b = list.begin(a)[j];
             EXPECT_TRUE(bandOf[b] == bandOf[a] || bandOf[b] == bandOf[a] + 1) << a << " " << b;
         }
+}
+
+// Each colour's bands are handed out heaviest first: every band of the colour once, in descending order
+// of its pairs (ties in band order). Points in the upper half are 2.5 times denser, so the bands differ.
+TEST(HalfNeighborList, EachColoursBandsComeHeaviestFirst) {
+    const Box box{Point(0, 0), Point(1, 1)};
+    std::vector<Point> x = randomPoints(16000, 7, 0.0, 1.0);
+    std::vector<Point> dense = randomPoints(12000, 8, 0.0, 1.0);
+    for (Point& p : dense) p.y() = 0.5 + 0.5 * p.y(); // the upper half: index order is not work order
+    x.insert(x.end(), dense.begin(), dense.end());
+    const Sorted s = sortByGrid(x, 0.02, box);
+    HalfNeighborList list;
+    list.build(s.x, s.grid, 0.02);
+    ASSERT_GT(list.numBands(), 8);
+    for (int colour = 0; colour < 2; ++colour) {
+        const std::vector<int>& order = list.bandsByWork(colour);
+        std::vector<int> sorted = order;
+        std::sort(sorted.begin(), sorted.end());
+        std::vector<int> expected;
+        for (int k = colour; k < list.numBands(); k += 2) expected.push_back(k);
+        EXPECT_EQ(sorted, expected) << "colour " << colour;
+        auto pairsOf = [&](int k) {
+            long n = 0;
+            for (int a = list.bandBegin(k); a < list.bandEnd(k); ++a) n += list.count(a);
+            return n;
+        };
+        for (size_t i = 1; i < order.size(); ++i) {
+            EXPECT_GE(pairsOf(order[i - 1]), pairsOf(order[i])) << "colour " << colour << " at " << i;
+            if (pairsOf(order[i - 1]) == pairsOf(order[i])) EXPECT_LT(order[i - 1], order[i]);
+        }
+        EXPECT_GT(pairsOf(order.front()), pairsOf(order.back())) << "the bands should differ";
+    }
 }
