@@ -11,7 +11,8 @@ namespace sph {
 // When a field's values must survive a reorder of the particles.
 enum class FieldRole {
     State,     // the particle's state: always carried through a reorder
-    StepStart, // copy of the state at the start of a step: carried through a reorder inside a step
+    StepStart, // copy of the state at the start of a step: carried through a reorder inside a step; while
+               // in use (not empty: Verlet keeps only the positions, its history holds v and rho)
     Scratch,   // rates and derived terms, recomputed after every reorder
     History,   // the state of the step before (the Verlet integrator's): while in use (not empty), sized,
                // carried through every reorder and kept in a checkpoint like the state; empty otherwise
@@ -47,7 +48,7 @@ struct ParticleSet {
     std::vector<Real> divR;   // divergence of position -sum_b V_b r_ab . grad_a W_ab [-], for shifting
 
     // Calls f(name, role, vector) for every field: the single list that resize and reorder walk (a
-    // History field only while it is in use: inUse).
+    // History or StepStart field only while it is in use: inUse).
     template <class Self, class F> static void forEachField(Self& s, F&& f) {
         f("position", FieldRole::State, s.r);
         f("velocity", FieldRole::State, s.v);
@@ -74,9 +75,9 @@ struct ParticleSet {
     }
 
     int size() const { return static_cast<int>(r.size()); }
-    // Whether a field of this role is kept: every field but a History field that is empty.
+    // Whether a field of this role is kept: every field but a History or StepStart field that is empty.
     template <class Field> static bool inUse(FieldRole role, const Field& field) {
-        return role != FieldRole::History || !field.empty();
+        return (role != FieldRole::History && role != FieldRole::StepStart) || !field.empty();
     }
     void resize(int n);
     // Appends one particle with the given state; the other fields are zero.

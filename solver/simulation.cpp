@@ -55,17 +55,20 @@ void Simulation::rebuildGrid(bool carryStepStart) {
     ps_.reorder(grid_.permutation(), carryStepStart);
     // The list's pairs reach the padded support, so it stays valid as long as the grid does.
     if (settings_.pairLoop == PairLoop::Symmetric) halfList_.build(ps_.r, grid_, kernel_.radius() + skin_);
-    rAtBuild_ = ps_.r;
+    // A build at a step's start is followed by saveStepStart, whose rStart holds its positions.
+    builtInsideStep_ = carryStepStart;
+    if (carryStepStart) rAtBuild_ = ps_.r;
     ++gridBuilds_;
 }
 
 void Simulation::ensureGrid() {
     const int n = ps_.size();
+    const std::vector<Vec>& built = builtInsideStep_ ? rAtBuild_ : ps_.rStart;
     Real maxMove2 = 0.0;
     {
         const PhaseTimer timer(profile_.grid);
 #pragma omp parallel for schedule(static) reduction(max : maxMove2)
-        for (int a = 0; a < n; ++a) maxMove2 = std::max(maxMove2, (ps_.r[a] - rAtBuild_[a]).squaredNorm());
+        for (int a = 0; a < n; ++a) maxMove2 = std::max(maxMove2, (ps_.r[a] - built[a]).squaredNorm());
     }
     // Two particles approaching each other each by maxMove must stay within one padded cell.
     if (2.0 * std::sqrt(maxMove2) > skin_) rebuildGrid(true);
@@ -115,6 +118,13 @@ void Simulation::evaluateRates(Real t) {
 void Simulation::saveStepStart() {
     const PhaseTimer timer(profile_.integration);
     ps_.rStart = ps_.r;
+    // Verlet's step start of v and rho is its history once the step is taken (advanceVerlet): it keeps no
+    // copy of its own (24 bytes per particle).
+    if (settings_.integrator == Integrator::Verlet) {
+        if (!ps_.vStart.empty()) std::vector<Vec>().swap(ps_.vStart);
+        if (!ps_.rhoStart.empty()) std::vector<Real>().swap(ps_.rhoStart);
+        return;
+    }
     ps_.vStart = ps_.v;
     ps_.rhoStart = ps_.rho;
 }

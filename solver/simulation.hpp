@@ -92,7 +92,10 @@ class Simulation {
     RateParams params_;
     neighbors::CellGrid grid_;
     neighbors::HalfNeighborList halfList_; // each pair once, built with the grid (symmetric pass only)
-    std::vector<Vec> rAtBuild_;            // positions when the grid was built, in the grid's order
+    // Positions when the grid was last built inside a step (a step's own build is at its start, whose
+    // positions rStart keeps: 16 bytes per particle spared while no build falls inside a step).
+    std::vector<Vec> rAtBuild_;
+    bool builtInsideStep_ = false;
     Real skin_;
     Real time_ = 0.0;
     Real dt_ = 0.0;

@@ -13,6 +13,9 @@ TEST(ParticleSet, ReorderPreservesIdFieldPairs) {
     for (int i = 0; i < 50; ++i)
         ps.add(Vec(i, -i), Vec(2 * i, 3 * i), 1000.0 + i, 0.5 * i,
                i % 3 ? ParticleType::Fluid : ParticleType::Wall);
+    // Step-start copies are in use once set (a predictor-corrector's step sets all three).
+    ps.rStart.resize(50);
+    ps.rhoStart.resize(50);
     for (int i = 0; i < 50; ++i) {
         ps.rStart[i] = Vec(7 * i, 0);
         ps.rhoStart[i] = 10.0 * i;
@@ -34,18 +37,26 @@ TEST(ParticleSet, ReorderPreservesIdFieldPairs) {
     }
 }
 
+// Every field is sized to the particle count but a history or step-start copy, which waits for its first
+// use (Verlet keeps no step start of v and rho: 24 bytes per particle).
 TEST(ParticleSet, EveryFieldHasTheParticleCount) {
     ParticleSet ps;
     ps.resize(17);
-    int fields = 0, history = 0;
+    int fields = 0, history = 0, stepStart = 0;
     ParticleSet::forEachField(ps, [&](std::string_view name, FieldRole role, const auto& f) {
-        EXPECT_EQ(f.size(), role == FieldRole::History ? 0u : 17u)
-            << name << " (a history: empty until used)";
+        const bool unused = role == FieldRole::History || role == FieldRole::StepStart;
+        EXPECT_EQ(f.size(), unused ? 0u : 17u) << name << " (a history or step start: empty until used)";
         ++fields;
         history += role == FieldRole::History;
+        stepStart += role == FieldRole::StepStart;
     });
     EXPECT_EQ(fields, 22);
     EXPECT_EQ(history, 2);
+    EXPECT_EQ(stepStart, 3);
+    ps.rStart.assign(17, Vec::Zero()); // in use: sized with the rest from now on
+    ps.resize(20);
+    EXPECT_EQ(ps.rStart.size(), 20u);
+    EXPECT_TRUE(ps.vStart.empty());
 }
 
 // The Verlet integrator's history, once in use, is sized, reordered and appended to like the state.

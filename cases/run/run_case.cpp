@@ -74,8 +74,10 @@ class InterruptGuard {
     const ParticleSet& ps = sim.particles();
     ParticleSet good = ps;
     good.r = ps.rStart;
-    good.v = ps.vStart;
-    good.rho = ps.rhoStart;
+    // Verlet keeps the step start's v and rho as its history (the walls' v there is the prescribed one
+    // at the step's middle).
+    good.v = ps.vStart.empty() ? ps.vPrevious : ps.vStart;
+    good.rho = ps.rhoStart.empty() ? ps.rhoPrevious : ps.rhoStart;
     applyEquationOfState(sim.settings().eos, good);
     const double tGood = sim.time() - sim.lastDt();
     frames.write(good, tGood);
