@@ -90,6 +90,11 @@ inline TransomRun runTransom(double froude, double resolution) {
 //   a crest or spray lands, and it scales like U / c0, not like the bulk's (U / c0)^2: at Fn_T = 2,
 //   T/dx = 3, going from c0 = 10 U to 14.5 U took it from 5.9% to 4.4% and the median from 2.3% to
 //   1.1% (tests/README.md), so 3% on it would ask for c0 of about 20 U, not a compressibility fix.
+// - the body's mean drag over the window positive: towed at constant speed through still water the body
+//   does work on the water (the waves it radiates, the energy the viscosity dissipates), so the fluid's
+//   mean force on it opposes its motion (wave resistance >= 0, Havelock; viscous drag >= 0). A negative
+//   mean is the splash held by the walls' suction on the bow's vertical face (README "What is wrong":
+//   -3.5 to -5 rho g T^2 in runs whose wave bounds all held).
 // The ventilation order (the transom drier at Fn_T = 2.5 than at 2; Peltonen et al. 2021: wet at 1.75,
 // critical at 2.66, dry at 3.17) compares two runs: the tests check it themselves.
 inline void expectWithinPhysicalBounds(const TransomRun& run) {
@@ -111,6 +116,7 @@ inline void expectWithinPhysicalBounds(const TransomRun& run) {
     EXPECT_LE(c.steepness, 0.141);
     EXPECT_GE(c.a1, 0.5); // T = 1 m
     EXPECT_LE(c.a1, 2.0);
+    EXPECT_GT(r.meanDrag, 0.0) << "the body pushed forward over the window";
 }
 
 // The water under the flat bottom (VALIDATION.md section 3: it stays on the bottom and leaves the body at
