@@ -78,10 +78,13 @@ void HalfNeighborList::build(const std::vector<Point>& x, const CellGrid& grid, 
     buildBands(grid);
 }
 
+long HalfNeighborList::pairsBefore(int a) const {
+    if (a == points_) return chunkPairsBefore_.back();
+    return chunkPairsBefore_[a / kChunk] + chunks_[a / kChunk].start[a % kChunk];
+}
+
 long HalfNeighborList::pairs() const {
-    long n = 0;
-    for (const Chunk& c : chunks_) n += static_cast<long>(c.index.size());
-    return n;
+    return chunkPairsBefore_.empty() ? 0 : chunkPairsBefore_.back();
 }
 
 // Whole cell rows, closed when a band holds a kTargetBands-th of the points: each band is at least one
@@ -94,10 +97,13 @@ void HalfNeighborList::buildBands(const CellGrid& grid) {
         if (start - bandStart_.back() >= target && start < points_) bandStart_.push_back(start);
     }
     bandStart_.push_back(points_);
+    // The pairs of points before each chunk, so that a band's pairs are two lookups (pairsBefore).
+    chunkPairsBefore_.assign(chunks_.size() + 1, 0);
+    for (size_t c = 0; c < chunks_.size(); ++c)
+        chunkPairsBefore_[c + 1] = chunkPairsBefore_[c] + static_cast<long>(chunks_[c].index.size());
     const int bands = numBands();
-    std::vector<long> work(bands, 0);
-    for (int k = 0; k < bands; ++k)
-        for (int a = bandBegin(k); a < bandEnd(k); ++a) work[k] += count(a);
+    std::vector<long> work(bands);
+    for (int k = 0; k < bands; ++k) work[k] = pairsBefore(bandEnd(k)) - pairsBefore(bandBegin(k));
     for (int colour = 0; colour < 2; ++colour) {
         std::vector<int>& order = bandsByWork_[colour];
         order.clear();

@@ -49,10 +49,13 @@ class HalfNeighborList {
         std::vector<int> index;
     };
     void buildBands(const CellGrid& grid);
+    // The pairs listed for the points before a (0 <= a <= size()).
+    long pairsBefore(int a) const;
 
     int points_ = 0;
     std::vector<Chunk> chunks_;
     std::vector<int> bandStart_;
+    std::vector<long> chunkPairsBefore_; // the pairs of the chunks before each, and all at the end
     std::vector<int> bandsByWork_[2];
 };
 

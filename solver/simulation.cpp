@@ -115,6 +115,15 @@ void Simulation::evaluateRates(Real t) {
     ++profile_.rateEvaluations;
 }
 
+ParticleSet Simulation::stepStartState() const {
+    ParticleSet s = ps_;
+    s.r = ps_.rStart;
+    const bool verlet = settings_.integrator == Integrator::Verlet;
+    s.v = verlet ? ps_.vPrevious : ps_.vStart;
+    s.rho = verlet ? ps_.rhoPrevious : ps_.rhoStart;
+    return s;
+}
+
 void Simulation::saveStepStart() {
     const PhaseTimer timer(profile_.integration);
     ps_.rStart = ps_.r;

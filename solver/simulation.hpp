@@ -46,6 +46,10 @@ class Simulation {
     void step();
 
     const ParticleSet& particles() const { return ps_; }
+    // The particles as they were at the start of the last step (a failing step's last good state): the
+    // positions from the step-start copy, v and rho from the predictor-corrector's copies or, with
+    // Verlet, from its history (the walls' v there is the prescribed one at the step's middle).
+    ParticleSet stepStartState() const;
     ParticleSet& particles() { return ps_; }
     const SolverSettings& settings() const { return settings_; }
     const CubicSplineKernel& kernel() const { return kernel_; }

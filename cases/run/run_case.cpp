@@ -72,12 +72,7 @@ class InterruptGuard {
 [[noreturn]] void stopUnhealthy(const Simulation& sim, const HealthReport& h, io::FrameSeries& frames,
                                 const std::filesystem::path& outputDir) {
     const ParticleSet& ps = sim.particles();
-    ParticleSet good = ps;
-    good.r = ps.rStart;
-    // Verlet keeps the step start's v and rho as its history (the walls' v there is the prescribed one
-    // at the step's middle).
-    good.v = ps.vStart.empty() ? ps.vPrevious : ps.vStart;
-    good.rho = ps.rhoStart.empty() ? ps.rhoPrevious : ps.rhoStart;
+    ParticleSet good = sim.stepStartState();
     applyEquationOfState(sim.settings().eos, good);
     const double tGood = sim.time() - sim.lastDt();
     frames.write(good, tGood);
