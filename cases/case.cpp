@@ -84,6 +84,7 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
         s.integrator = Integrator::PredictorCorrector;
         s.boundary = BoundaryModel::Dynamic;
         s.boundaryDensityFloor = true;
+        s.wallSuctionTop = std::numeric_limits<double>::infinity();
         s.boundaryViscosity = 1.0;
         s.xsphAgainstWalls = true;
         s.wallRepulsion = 0.0;
@@ -110,6 +111,7 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     if (o.viscosity) s.viscosity = *o.viscosity;
     if (o.boundary) s.boundary = *o.boundary;
     if (o.boundaryFloor) s.boundaryDensityFloor = *o.boundaryFloor;
+    s.wallSuctionTop = checkedOption(o.suctionTop, "--suction-top", -1e6, 1e6, s.wallSuctionTop, "m");
     if (o.xsphWalls) s.xsphAgainstWalls = *o.xsphWalls;
     s.densityBand = checkedOption(o.densityBand, "--density-band", 1e-4, 10.0, s.densityBand);
     s.wallRepulsion = checkedOption(o.wallRepulsion, "--wall-repulsion", 0.0, 1e6, s.wallRepulsion);

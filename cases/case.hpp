@@ -68,6 +68,7 @@ struct RunOverrides {
     std::optional<BoundaryModel> boundary;
     std::optional<bool> xsphWalls;       // walls take part in the XSPH mean
     std::optional<bool> boundaryFloor;   // dynamic boundary: keep wall/body density >= rho0
+    std::optional<double> suctionTop;    // walls hold suction only at or below this height [m]
     std::optional<double> densityBand;   // health monitor: allowed |rho/rho0 - 1| [-]
     std::optional<double> wallRepulsion; // Monaghan's wall repulsion strength D [m^2/s^2], 0 = off
     std::optional<double> shifting;      // particle shifting coefficient A [-], 0 = off

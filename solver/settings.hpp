@@ -72,6 +72,9 @@ struct SolverSettings {
     // A wall never pulls: its pressure >= 0 (the dynamic boundary's density >= rho0, the extrapolated
     // pressure >= 0) and the pair pressure term against it >= 0. Off: walls hold suction.
     bool boundaryDensityFloor = true;
+    // Walls that hold suction (the floor off, the extrapolated pressure) hold it only at or below this
+    // height [m]: above it their pressure >= 0 (solver/wall_pressure.hpp); infinity: at every height.
+    Real wallSuctionTop = std::numeric_limits<Real>::infinity();
     // Monaghan's repulsive force of wall and body particles on fluid closer than kWallRepulsionRange dx,
     // of strength D [m^2/s^2] (solver/wall_repulsion.hpp); 0 = off (the term is left out of the pass).
     Real wallRepulsion = 0.0;

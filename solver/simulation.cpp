@@ -95,7 +95,8 @@ void Simulation::evaluateRates(Real t) {
     if (settings_.boundary == BoundaryModel::PressureExtrapolation) {
         const PhaseTimer timer(profile_.wallPressure);
         const Real pMin = settings_.boundaryDensityFloor ? 0.0 : -std::numeric_limits<Real>::infinity();
-        extrapolateWallPressure(ps_, grid_, kernel_, settings_.eos, params_.gravity, bodyAcceleration, pMin);
+        extrapolateWallPressure(ps_, grid_, kernel_, settings_.eos, params_.gravity, bodyAcceleration, pMin,
+                                settings_.wallSuctionTop);
     } else if (settings_.boundary == BoundaryModel::Combined) {
         const PhaseTimer timer(profile_.wallPressure);
         raiseWallPressureToExtrapolated(ps_, grid_, kernel_, settings_.eos, params_.gravity,

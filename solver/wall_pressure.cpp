@@ -47,17 +47,19 @@ Real setPressure(ParticleSet& ps, const TaitEos& eos, int w, Real p) {
 
 void extrapolateWallPressure(ParticleSet& ps, const neighbors::CellGrid& grid,
                              const CubicSplineKernel& kernel, const TaitEos& eos, const Vec& gravity,
-                             const Vec& bodyAcceleration, Real pMin) {
+                             const Vec& bodyAcceleration, Real pMin, Real suctionTop) {
     const int n = ps.size();
     // A pressure below -B/2 would need a density under 0.9 rho0: far outside weak compressibility.
     // Nor below the pressure at which the water cavitates (eos.minPressure).
     const Real lowest = std::max({pMin, eos.minPressure, -0.5 * eos.stiffness()});
+    const Real lowestAboveTop = std::max(lowest, Real(0));
 #pragma omp parallel for schedule(static)
     for (int w = 0; w < n; ++w) {
         if (!ps.isWallOrBody(w)) continue;
         const FluidSums s = fluidSums(ps, grid, kernel, w);
         const Vec a = ps.type[w] == ParticleType::Body ? bodyAcceleration : Vec::Zero();
-        const Real p = s.W > 0.0 ? std::max((s.pW + (gravity - a).dot(s.rhoRW)) / s.W, lowest) : 0.0;
+        const Real floor = ps.r[w].y() > suctionTop ? lowestAboveTop : lowest;
+        const Real p = s.W > 0.0 ? std::max((s.pW + (gravity - a).dot(s.rhoRW)) / s.W, floor) : 0.0;
         ps.rho[w] = setPressure(ps, eos, w, p);
     }
 }

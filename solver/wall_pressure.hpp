@@ -6,6 +6,8 @@
 #include "solver/kernel.hpp"
 #include "solver/particles.hpp"
 
+#include <limits>
+
 namespace sph {
 
 // For every wall or body particle w with fluid neighbours f:
@@ -14,11 +16,14 @@ namespace sph {
 // max(pMin, -B/2); then rho_w from the inverse equation of state, c_w and P_w / rho_w^2. Unlike the
 // dynamic boundary, the wall's pressure follows the fluid's: with pMin <= -B/2 suction included (a wall
 // neither pushes nor pulls a fluid at uniform pressure), with pMin = 0 (the floored walls) it carries the
-// fluid's compression but no suction. A boundary particle without fluid neighbours takes p = 0 and
-// rho = rho0.
+// fluid's compression but no suction. Above the height suctionTop [m] the bound is max(pMin, 0) whatever
+// pMin: water splashed onto a face above the free surface is at the air's pressure, and a wall there that
+// held the splash's tension would hold it on the face. A boundary particle without fluid neighbours takes
+// p = 0 and rho = rho0.
 void extrapolateWallPressure(ParticleSet& ps, const neighbors::CellGrid& grid,
                              const CubicSplineKernel& kernel, const TaitEos& eos, const Vec& gravity,
-                             const Vec& bodyAcceleration, Real pMin);
+                             const Vec& bodyAcceleration, Real pMin,
+                             Real suctionTop = std::numeric_limits<Real>::infinity());
 
 // The combined boundary: a dynamic boundary particle's pressure (from its own density, by continuity)
 // raised to the extrapolated p_w above where that is higher, so that a wall or body particle the flow

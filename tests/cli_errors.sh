@@ -30,6 +30,7 @@ expect_error "shifting" --case dam_break --shifting -0.1
 expect_error "--shifting-max-pressure must be in" --case dam_break --shifting-max-pressure 1e13
 expect_error "--density-diffusion must be in \\[0, 1\\], got 2" --case dam_break --density-diffusion 2
 expect_error "--cavitation-pressure must be in \\[-1e+09, 0\\] Pa, got 5" --case dam_break --cavitation-pressure 5
+expect_error "--suction-top must be in \\[-1e+06, 1e+06\\] m, got 1e+07" --case dam_break --suction-top 1e7
 expect_error "--boundary-floor: must be one of off, on, got .maybe." --case dam_break --boundary-floor maybe
 expect_error "--viscosity: must be one of artificial, none, got .laminar." --case dam_break --viscosity laminar
 expect_error "--shifting-surface: must be one of dropped, tangential, got .normal." --case dam_break --shifting-surface normal
@@ -102,6 +103,14 @@ if (cd "$tmp" && "$exe" --case dam_break --resolution 10 --end-time 0.001 --cavi
     echo "ok: --cavitation-pressure rerun from config.toml"
 else
     echo "FAIL: --cavitation-pressure lost in config.toml (or written without it)"; fail=1
+fi
+# The height up to which walls hold suction is part of config.toml (left out when it is every height).
+if (cd "$tmp" && "$exe" --case dam_break --resolution 10 --end-time 0.001 --suction-top 0.25 --output top1 >/dev/null &&
+    "$exe" --config top1/config.toml --output top2 >/dev/null) && grep -q "^suction-top = 0.25$" "$tmp/top2/config.toml" &&
+    ! grep -q "suction-top" "$tmp/run1/config.toml"; then
+    echo "ok: --suction-top rerun from config.toml"
+else
+    echo "FAIL: --suction-top lost in config.toml (or written without it)"; fail=1
 fi
 # The transom's wall repulsion switched off (its default is g T) stays off, and shifting switched on
 # (default off) stays on, when rerun from config.toml.

@@ -234,6 +234,7 @@ TEST(Transom, WallsAndShiftingAtEveryResolution) {
     for (const CaseSetup* s : {&setup, &coarse}) {
         EXPECT_EQ(s->settings.boundary, BoundaryModel::PressureExtrapolation);
         EXPECT_FALSE(s->settings.boundaryDensityFloor);
+        EXPECT_EQ(s->settings.wallSuctionTop, 0.0);              // suction only below the still level
         EXPECT_DOUBLE_EQ(s->settings.wallRepulsion, 9.81 * 2.0); // g T, T = 2 m
         EXPECT_EQ(s->settings.shifting, 0.08);
         EXPECT_DOUBLE_EQ(s->settings.shiftingMaxPressure, 1000.0 * 9.81 * 2.0); // rho0 g T
@@ -247,6 +248,7 @@ TEST(Transom, WallsAndShiftingAtEveryResolution) {
     dynamic.shifting = 0.0;
     dynamic.shiftingMaxPressure = -1.0;
     dynamic.boundaryViscosity = 1.0;
+    dynamic.suctionTop = 1.5;
     const CaseSetup chosen = makeTransomSetup(p, dynamic, "transom_fn2.5");
     EXPECT_EQ(chosen.settings.boundary, BoundaryModel::Dynamic);
     EXPECT_TRUE(chosen.settings.boundaryDensityFloor);
@@ -254,6 +256,7 @@ TEST(Transom, WallsAndShiftingAtEveryResolution) {
     EXPECT_EQ(chosen.settings.shifting, 0.0);
     EXPECT_EQ(chosen.settings.shiftingMaxPressure, -1.0);
     EXPECT_EQ(chosen.settings.boundaryViscosity, 1.0);
+    EXPECT_EQ(chosen.settings.wallSuctionTop, 1.5);
 }
 
 // The case's shifting coefficient is delta+-SPH's A = 4 CFL Ma (Sun et al. 2017), 0.08 at the case's CFL
@@ -294,6 +297,7 @@ TEST(Transom, PaperSchemeAndItsRefinements) {
     EXPECT_EQ(paper.settings.wallRepulsion, 0.0);
     EXPECT_EQ(paper.settings.shifting, 0.0);
     EXPECT_EQ(paper.settings.shiftingMaxPressure, std::numeric_limits<double>::infinity());
+    EXPECT_EQ(paper.settings.wallSuctionTop, std::numeric_limits<double>::infinity());
     EXPECT_EQ(paper.settings.alpha, 0.02);
     EXPECT_EQ(makeTransomSetup(p, RunOverrides{}, "transom_fn2.5").scheme, Scheme::Case);
     EXPECT_EQ(makeTransomSetup(p, RunOverrides{}, "transom_fn2.5").settings.integrator, Integrator::Verlet);

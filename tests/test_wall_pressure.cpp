@@ -48,14 +48,15 @@ constexpr Real kNoFloor = -std::numeric_limits<Real>::infinity();
 // The wall pressure of ps by the extrapolation (replace = true, with floor pMin) or by the combined
 // boundary's raise (replace = false), after the equation of state.
 Extrapolated extrapolate(ParticleSet ps, const TaitEos& eos, const Vec& g, const Vec& bodyAcceleration,
-                         Real pMin = kNoFloor, bool replace = true) {
+                         Real pMin = kNoFloor, bool replace = true,
+                         Real suctionTop = std::numeric_limits<Real>::infinity()) {
     Extrapolated e{std::move(ps)};
     neighbors::CellGrid grid;
     grid.build(e.ps.r, e.kernel.radius(), {Vec(-1.0, -1.0), Vec(1.0, 1.0)});
     e.ps.reorder(grid.permutation(), false);
     applyEquationOfState(eos, e.ps);
     if (replace)
-        extrapolateWallPressure(e.ps, grid, e.kernel, eos, g, bodyAcceleration, pMin);
+        extrapolateWallPressure(e.ps, grid, e.kernel, eos, g, bodyAcceleration, pMin, suctionTop);
     else
         raiseWallPressureToExtrapolated(e.ps, grid, e.kernel, eos, g, bodyAcceleration);
     return e;
@@ -191,6 +192,33 @@ TEST(WallPressure, FlooredWallCarriesCompressionButNoSuction) {
             EXPECT_NEAR(e.ps.rho[w], eos.density(std::max(pFluid, 0.0)), 1e-12);
         }
         EXPECT_GT(walls, 30);
+    }
+}
+
+// Walls hold suction only at or below suctionTop (--suction-top; the transom's still level): with the
+// floor off and suctionTop between the first wall row (y = -dx/2) and the second (-3dx/2), fluid in
+// suction (-300 Pa) leaves the first row at p = 0, rho = rho0 and the second mirroring it exactly; under
+// compression (+300 Pa) both rows carry it, as without the bound.
+TEST(WallPressure, WallsAboveTheSuctionTopCarryCompressionButNoSuction) {
+    TaitEos eos;
+    eos.c0 = 20.0;
+    const Real top = -kDx;
+    for (Real pFluid : {-300.0, 300.0}) {
+        ParticleSet ps = fluidOverWall(eos, 0.2, ParticleType::Body, uniform);
+        for (int a = 0; a < ps.size(); ++a)
+            if (ps.isFluid(a)) ps.rho[a] = eos.density(pFluid);
+        const Extrapolated e = extrapolate(ps, eos, Vec::Zero(), Vec::Zero(), kNoFloor, true, top);
+        int above = 0, below = 0;
+        for (int w = 0; w < e.ps.size(); ++w) {
+            if (e.ps.isFluid(w) || e.ps.r[w].y() < -2.0 * kDx) continue;
+            const bool isAbove = e.ps.r[w].y() > top;
+            ++(isAbove ? above : below);
+            const Real expected = isAbove ? std::max(pFluid, 0.0) : pFluid;
+            EXPECT_NEAR(e.ps.p[w], expected, 1e-9) << e.ps.r[w].transpose();
+            EXPECT_NEAR(e.ps.rho[w], eos.density(expected), 1e-12);
+        }
+        EXPECT_EQ(above, 30);
+        EXPECT_EQ(below, 30);
     }
 }
 

@@ -201,6 +201,11 @@ int main(int argc, char** argv) {
            "fluid's pair pressure term against it >= 0, not even fluid in tension; off: a wall holds "
            "suction; default: the case's")
         ->transform(sph::cases::choiceOf(onOff));
+    app.add_option("--suction-top", o.suctionTop,
+                   "Walls that hold suction (--boundary-floor off, --boundary extrapolated) hold it only at "
+                   "or below this height [m]: above it a wall/body particle's pressure >= 0 (a splash on a "
+                   "face above the water is at the air's pressure); default: the case's (transom: the "
+                   "still level, 0; the others: every height)");
     app.add_option(
            "--tension-control", o.tensionControl,
            "on: a fluid particle in tension (P < 0) takes the pressure gradient of its fluid pairs in "

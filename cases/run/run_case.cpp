@@ -109,6 +109,8 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "viscosity = \"" << toString(s.viscosity) << "\"\n";
     out << "boundary = \"" << toString(s.boundary) << "\"\n";
     out << "boundary-floor = \"" << (s.boundaryDensityFloor ? "on" : "off") << "\"\n";
+    if (std::isfinite(s.wallSuctionTop)) // every height, the default, is left out
+        out << "suction-top = " << num(s.wallSuctionTop) << "\n";
     out << "density-band = " << num(s.densityBand) << "\n";
     out << "wall-repulsion = " << num(s.wallRepulsion) << "\n";
     out << "shifting = " << num(s.shifting) << "\n";

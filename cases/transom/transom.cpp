@@ -219,6 +219,10 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     // stem; README.md here, "The walls").
     s.boundary = BoundaryModel::PressureExtrapolation;
     s.boundaryDensityFloor = false;
+    // Only at or below the still level: above it a splash on the bow's stem or ramp is at the air's
+    // pressure, and walls that held its tension held it on the face, pulling the body forward
+    // (README.md here, "The walls' suction above the water").
+    s.wallSuctionTop = 0.0;
     s.wallRepulsion = p.wallRepulsion * L.g * L.T;
     // Particle shifting keeps the water under the flat bottom from tearing where it is in tension (the
     // tensile instability), and only there: below rho0 g T, so that it carries no water ahead of the
