@@ -112,6 +112,10 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     if (o.boundary) s.boundary = *o.boundary;
     if (o.boundaryFloor) s.boundaryDensityFloor = *o.boundaryFloor;
     s.wallSuctionTop = checkedOption(o.suctionTop, "--suction-top", -1e6, 1e6, s.wallSuctionTop, "m");
+    if (o.suctionTop && (s.boundary != BoundaryModel::PressureExtrapolation || s.boundaryDensityFloor))
+        throw std::invalid_argument(
+            "--suction-top applies to walls that hold suction (--boundary extrapolated "
+            "--boundary-floor off)");
     if (o.xsphWalls) s.xsphAgainstWalls = *o.xsphWalls;
     s.densityBand = checkedOption(o.densityBand, "--density-band", 1e-4, 10.0, s.densityBand);
     s.wallRepulsion = checkedOption(o.wallRepulsion, "--wall-repulsion", 0.0, 1e6, s.wallRepulsion);

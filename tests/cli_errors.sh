@@ -31,6 +31,8 @@ expect_error "--shifting-max-pressure must be in" --case dam_break --shifting-ma
 expect_error "--density-diffusion must be in \\[0, 1\\], got 2" --case dam_break --density-diffusion 2
 expect_error "--cavitation-pressure must be in \\[-1e+09, 0\\] Pa, got 5" --case dam_break --cavitation-pressure 5
 expect_error "--suction-top must be in \\[-1e+06, 1e+06\\] m, got 1e+07" --case dam_break --suction-top 1e7
+expect_error "--suction-top applies to walls that hold suction" --case dam_break --suction-top 0.25
+expect_error "--suction-top applies to walls that hold suction" --case transom --boundary-floor on --suction-top 0
 expect_error "--boundary-floor: must be one of off, on, got .maybe." --case dam_break --boundary-floor maybe
 expect_error "--viscosity: must be one of artificial, none, got .laminar." --case dam_break --viscosity laminar
 expect_error "--shifting-surface: must be one of dropped, tangential, got .normal." --case dam_break --shifting-surface normal
@@ -105,7 +107,7 @@ else
     echo "FAIL: --cavitation-pressure lost in config.toml (or written without it)"; fail=1
 fi
 # The height up to which walls hold suction is part of config.toml (left out when it is every height).
-if (cd "$tmp" && "$exe" --case dam_break --resolution 10 --end-time 0.001 --suction-top 0.25 --output top1 >/dev/null &&
+if (cd "$tmp" && "$exe" --case dam_break --resolution 10 --end-time 0.001 --boundary extrapolated --boundary-floor off --suction-top 0.25 --output top1 >/dev/null &&
     "$exe" --config top1/config.toml --output top2 >/dev/null) && grep -q "^suction-top = 0.25$" "$tmp/top2/config.toml" &&
     ! grep -q "suction-top" "$tmp/run1/config.toml"; then
     echo "ok: --suction-top rerun from config.toml"

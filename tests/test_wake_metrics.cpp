@@ -248,7 +248,6 @@ TEST(Transom, WallsAndShiftingAtEveryResolution) {
     dynamic.shifting = 0.0;
     dynamic.shiftingMaxPressure = -1.0;
     dynamic.boundaryViscosity = 1.0;
-    dynamic.suctionTop = 1.5;
     const CaseSetup chosen = makeTransomSetup(p, dynamic, "transom_fn2.5");
     EXPECT_EQ(chosen.settings.boundary, BoundaryModel::Dynamic);
     EXPECT_TRUE(chosen.settings.boundaryDensityFloor);
@@ -256,7 +255,12 @@ TEST(Transom, WallsAndShiftingAtEveryResolution) {
     EXPECT_EQ(chosen.settings.shifting, 0.0);
     EXPECT_EQ(chosen.settings.shiftingMaxPressure, -1.0);
     EXPECT_EQ(chosen.settings.boundaryViscosity, 1.0);
-    EXPECT_EQ(chosen.settings.wallSuctionTop, 1.5);
+    RunOverrides higher;
+    higher.suctionTop = 1.5;
+    EXPECT_EQ(makeTransomSetup(p, higher, "transom_fn2.5").settings.wallSuctionTop, 1.5);
+    // A bound on a suction the walls do not hold is a mistake, not a no-op.
+    dynamic.suctionTop = 1.5;
+    EXPECT_THROW(makeTransomSetup(p, dynamic, "transom_fn2.5"), std::invalid_argument);
 }
 
 // The case's shifting coefficient is delta+-SPH's A = 4 CFL Ma (Sun et al. 2017), 0.08 at the case's CFL

@@ -109,7 +109,9 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "viscosity = \"" << toString(s.viscosity) << "\"\n";
     out << "boundary = \"" << toString(s.boundary) << "\"\n";
     out << "boundary-floor = \"" << (s.boundaryDensityFloor ? "on" : "off") << "\"\n";
-    if (std::isfinite(s.wallSuctionTop)) // every height, the default, is left out
+    // Every height, the default, is left out, and so is a bound on walls that hold no suction.
+    if (std::isfinite(s.wallSuctionTop) && s.boundary == BoundaryModel::PressureExtrapolation &&
+        !s.boundaryDensityFloor)
         out << "suction-top = " << num(s.wallSuctionTop) << "\n";
     out << "density-band = " << num(s.densityBand) << "\n";
     out << "wall-repulsion = " << num(s.wallRepulsion) << "\n";
