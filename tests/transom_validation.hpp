@@ -93,8 +93,8 @@ inline TransomRun runTransom(double froude, double resolution) {
 // - the body's mean drag over the window positive: towed at constant speed through still water the body
 //   does work on the water (the waves it radiates, the energy the viscosity dissipates), so the fluid's
 //   mean force on it opposes its motion (wave resistance >= 0, Havelock; viscous drag >= 0). A negative
-//   mean is the splash held by the walls' suction on the bow's vertical face (README "What is wrong":
-//   -3.5 to -5 rho g T^2 in runs whose wave bounds all held).
+//   mean was the splash held by the walls' suction on the bow's vertical face (-3.5 to -5 rho g T^2 in
+//   runs whose wave bounds all held; cases/transom/README.md, "The walls' suction above the water").
 // The ventilation order (the transom drier at Fn_T = 2.5 than at 2; Peltonen et al. 2021: wet at 1.75,
 // critical at 2.66, dry at 3.17) compares two runs: the tests check it themselves.
 inline void expectWithinPhysicalBounds(const TransomRun& run) {
