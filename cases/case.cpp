@@ -112,7 +112,7 @@ void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {
     if (o.boundary) s.boundary = *o.boundary;
     if (o.boundaryFloor) s.boundaryDensityFloor = *o.boundaryFloor;
     s.wallSuctionTop = checkedOption(o.suctionTop, "--suction-top", -1e6, 1e6, s.wallSuctionTop, "m");
-    if (o.suctionTop && (s.boundary != BoundaryModel::PressureExtrapolation || s.boundaryDensityFloor))
+    if (o.suctionTop && !s.wallsHoldSuction())
         throw std::invalid_argument(
             "--suction-top applies to walls that hold suction (--boundary extrapolated "
             "--boundary-floor off)");

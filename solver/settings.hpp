@@ -101,6 +101,11 @@ struct SolverSettings {
     std::optional<ParticleType> measureForceOn;
 
     Real h() const { return hOverDx * dx; }
+    // Whether the walls hold suction: the extrapolated pressure with the floor off (wallSuctionTop
+    // bounds it only then).
+    bool wallsHoldSuction() const {
+        return boundary == BoundaryModel::PressureExtrapolation && !boundaryDensityFloor;
+    }
 };
 
 std::string toString(ViscosityModel v);

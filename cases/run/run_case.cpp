@@ -110,8 +110,7 @@ std::string effectiveConfig(const CaseSetup& setup) {
     out << "boundary = \"" << toString(s.boundary) << "\"\n";
     out << "boundary-floor = \"" << (s.boundaryDensityFloor ? "on" : "off") << "\"\n";
     // Every height, the default, is left out, and so is a bound on walls that hold no suction.
-    if (std::isfinite(s.wallSuctionTop) && s.boundary == BoundaryModel::PressureExtrapolation &&
-        !s.boundaryDensityFloor)
+    if (std::isfinite(s.wallSuctionTop) && s.wallsHoldSuction())
         out << "suction-top = " << num(s.wallSuctionTop) << "\n";
     out << "density-band = " << num(s.densityBand) << "\n";
     out << "wall-repulsion = " << num(s.wallRepulsion) << "\n";
