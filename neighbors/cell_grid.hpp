@@ -23,6 +23,9 @@ class CellGrid {
     // cellSize must be at least the interaction radius. Points outside the box are clamped into the
     // border cells, which keeps every true neighbour in the 3x3 block (clamping is monotone).
     void build(const std::vector<Point>& x, double cellSize, const Box& box);
+    // The same over the points x[subset[i]] only (subset ascending): permutation() then names only them,
+    // by their index in x, in the order a build over the subset's points alone would give.
+    void build(const std::vector<Point>& x, double cellSize, const Box& box, const std::vector<int>& subset);
 
     // permutation()[k] is the old index of the point that goes to position k.
     const std::vector<int>& permutation() const { return perm_; }
@@ -92,9 +95,10 @@ class CellGrid {
 
   private:
     int cellIndex(const Point& p) const;
-    void countPoints(const std::vector<Point>& x);
+    void setUp(double cellSize, const Box& box);
+    void countPoints(const std::vector<Point>& x, const std::vector<int>* subset);
     void scanCounts();
-    void scatterPoints();
+    void scatterPoints(const std::vector<int>* subset);
 
     double cellSize_ = 0.0;
     Point origin_ = Point::Zero();

@@ -70,20 +70,19 @@ void OpenChannel::resumeStream(Real correction, Real t) {
     correctionRate_ = 0.0;
 }
 
-void OpenChannel::exchange(ParticleSet& ps, Real t) {
+bool OpenChannel::exchange(ParticleSet& ps, Real t, std::vector<int>& keep) {
     const int n = ps.size();
-    outflowLevel_ = outflowLevel(ps);
-    inflowLevel_ = inflowLevel(ps);
-    correctionTime_ = t;
-    correctionRate_ = 0.0;
-    if (hold.speed > 0.0 && t >= hold.start) {
-        correctionRate_ = streamHoldRate(hold, zoneWater(ps, hold.from, hold.to, dx, depth, holdDirection()));
-    }
-    const Vec u = outflowVelocity(t);
+    // One pass over the particles measures the zones (each particle as it was at the step's start) and
+    // sorts the particles; a fluid particle that joins the outflow buffer takes the outflow's velocity,
+    // known once the pass has measured its zone.
+    ZoneSum outflow(outflowX, dampingEnd, Vec::Zero());
+    ZoneSum inflow(inflowX - inflowZone, inflowX, Vec::Zero());
+    const bool holding = hold.speed > 0.0 && t >= hold.start;
+    ZoneSum held(hold.from, hold.to, holding ? holdDirection() : Vec(Vec::Zero()));
     const Real middle = 0.5 * (inflowX + outflowX); // inflow buffer upstream of it, outflow downstream
-    std::vector<int> keep;
     std::vector<int> entered; // inflow buffer particles that became fluid: each leaves a copy behind
-    keep.reserve(n);
+    std::vector<int> leaving; // fluid that joined the outflow buffer
+    std::vector<int> dropped; // outflow buffer particles out of the channel
     std::int32_t lastId = 0;
     for (int a = 0; a < n; ++a) {
         lastId = std::max(lastId, ps.id[a]);
@@ -97,23 +96,30 @@ void OpenChannel::exchange(ParticleSet& ps, Real t) {
                 ps.type[a] = ParticleType::Fluid;
                 entered.push_back(a);
             } else if (r.x() < middle && r.x() < outflowX - bufferWidth) {
-                continue; // out of the channel: dropped
+                dropped.push_back(a);
             }
             break;
         case ParticleType::Fluid:
+            outflow.add(r, ps.v[a]);
+            if (inflowZone > 0.0) inflow.add(r, ps.v[a]);
+            if (holding) held.add(r, ps.v[a]);
             if (r.x() < outflowX) {
                 ps.type[a] = ParticleType::Buffer;
-                ps.v[a] = u;
+                leaving.push_back(a);
             }
             break;
         default:
             break;
         }
-        keep.push_back(a);
     }
-    const int dropped = n - static_cast<int>(keep.size());
-    if (!entered.empty()) {
-        const int added = static_cast<int>(entered.size());
+    outflowLevel_ = outflow.water(dx, depth).level;
+    inflowLevel_ = inflowZone > 0.0 ? inflow.water(dx, depth).level : 0.0;
+    correctionTime_ = t;
+    correctionRate_ = holding ? streamHoldRate(hold, held.water(dx, depth)) : 0.0;
+    const Vec u = outflowVelocity(t);
+    for (const int a : leaving) ps.v[a] = u;
+    const int added = static_cast<int>(entered.size());
+    if (added > 0) {
         ps.resize(n + added);
         ParticleSet::forEachField(ps, [&](std::string_view, FieldRole role, auto& field) {
             if (!ParticleSet::inUse(role, field)) return;
@@ -123,13 +129,25 @@ void OpenChannel::exchange(ParticleSet& ps, Real t) {
             ps.r[n + k].x() += bufferWidth;
             ps.type[n + k] = ParticleType::Buffer;
             ps.id[n + k] = ++lastId;
-            keep.push_back(n + k);
         }
     }
-    if (dropped > 0) {
-        ps.reorder(keep, false);
-        ps.resize(static_cast<int>(keep.size())); // the fields a reorder does not carry
+    keep.clear();
+    if (dropped.empty()) return false;
+    keep.reserve(n + added - dropped.size());
+    auto next = dropped.begin();
+    for (int a = 0; a < n + added; ++a) {
+        if (next != dropped.end() && *next == a) {
+            ++next;
+            continue;
+        }
+        keep.push_back(a);
     }
+    return true;
+}
+
+void OpenChannel::exchange(ParticleSet& ps, Real t) {
+    std::vector<int> keep;
+    if (exchange(ps, t, keep)) ps.keepOnly(keep);
 }
 
 void OpenChannel::applyBoundaryVelocity(ParticleSet& ps, Real t) const {

@@ -37,6 +37,8 @@
 #include "solver/particles.hpp"
 #include "solver/stream_hold.hpp"
 
+#include <vector>
+
 namespace sph {
 
 struct OpenChannel {
@@ -64,6 +66,10 @@ struct OpenChannel {
     // their copies W upstream, buffer); fluid that crossed outflowX becomes outflow buffer at the outflow's
     // velocity; buffer particles past outflowX - W are dropped; belt particles past beltStart move forward.
     void exchange(ParticleSet& ps, Real t);
+    // The same, but the particles to drop are left in the set: when there are any, it returns true and
+    // `keep` lists the others (ascending indices, the added copies last) for the caller to gather, as the
+    // grid's rebuild does (Simulation::step), instead of a gather of every field here and another there.
+    bool exchange(ParticleSet& ps, Real t, std::vector<int>& keep);
     // Sets the inflow buffer's velocity to inflowVelocity(t), the outflow buffer's to outflowVelocity(t),
     // the belt's to streamVelocity(t).
     void applyBoundaryVelocity(ParticleSet& ps, Real t) const;

@@ -32,4 +32,9 @@ void ParticleSet::reorder(const std::vector<int>& perm, bool carryStepStart) {
     });
 }
 
+void ParticleSet::keepOnly(const std::vector<int>& keep) {
+    reorder(keep, false);
+    resize(static_cast<int>(keep.size())); // the fields a reorder does not carry
+}
+
 } // namespace sph

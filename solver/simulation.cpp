@@ -49,10 +49,16 @@ Vec Simulation::gravityAt(Real t) const {
     return 0.5 * (1.0 - std::cos(M_PI * std::max(t, 0.0) / T)) * settings_.gravity + frame;
 }
 
-void Simulation::rebuildGrid(bool carryStepStart) {
+void Simulation::rebuildGrid(bool carryStepStart, const std::vector<int>* keep) {
     const PhaseTimer timer(profile_.grid);
-    grid_.build(ps_.r, kernel_.radius() + skin_, settings_.domain);
+    const Real cellSize = kernel_.radius() + skin_;
+    if (keep) {
+        grid_.build(ps_.r, cellSize, settings_.domain, *keep);
+    } else {
+        grid_.build(ps_.r, cellSize, settings_.domain);
+    }
     ps_.reorder(grid_.permutation(), carryStepStart);
+    if (keep) ps_.resize(static_cast<int>(keep->size())); // the fields a reorder does not carry
     // The list's pairs reach the padded support, so it stays valid as long as the grid does.
     if (settings_.pairLoop == PairLoop::Symmetric) halfList_.build(ps_.r, grid_, kernel_.radius() + skin_);
     // A build at a step's start is followed by saveStepStart, whose rStart holds its positions.
@@ -184,11 +190,12 @@ void Simulation::advanceVerlet(Real dt) {
 }
 
 void Simulation::step() {
+    bool dropping = false;
     if (channel_) {
         const PhaseTimer timer(profile_.channel);
-        channel_->exchange(ps_, time_);
+        dropping = channel_->exchange(ps_, time_, kept_);
     }
-    rebuildGrid(false);
+    rebuildGrid(false, dropping ? &kept_ : nullptr); // the particles that left the channel dropped
     updateDerived(time_);
     const bool verlet = settings_.integrator == Integrator::Verlet;
     saveStepStart(); // Verlet's too: the health monitor's last good state is the step's start

@@ -74,7 +74,9 @@ class Simulation {
     Vec forceOn() const { return force_; }
 
   private:
-    void rebuildGrid(bool carryStepStart);
+    // Builds the grid and gathers every field into its order; with `keep`, over those particles only (the
+    // others are dropped in the same gather).
+    void rebuildGrid(bool carryStepStart, const std::vector<int>* keep = nullptr);
     void ensureGrid();
     void saveStepStart();
     void advance(Real dt); // phi = phi_start + dt * rate
@@ -96,6 +98,7 @@ class Simulation {
     RateParams params_;
     neighbors::CellGrid grid_;
     neighbors::HalfNeighborList halfList_; // each pair once, built with the grid (symmetric pass only)
+    std::vector<int> kept_; // the particles an open channel's exchange keeps when it drops some
     // Positions when the grid was last built inside a step (a step's own build is at its start, whose
     // positions rStart keeps: 16 bytes per particle spared while no build falls inside a step).
     std::vector<Vec> rAtBuild_;

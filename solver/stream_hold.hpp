@@ -12,6 +12,8 @@
 
 #include "solver/particles.hpp"
 
+#include <cmath>
+
 namespace sph {
 
 struct StreamHold {
@@ -28,9 +30,31 @@ struct ZoneWater {
     Real speed = 0.0; // [m/s]; 0 if the zone holds no fluid
 };
 
-// The fluid particles' area (dx^2 each) weighted by sin^2 across [x0, x1) (so that a particle's crossing
-// changes it smoothly), as a level above `depth`, and their velocity along the unit vector `along`
-// averaged with the same weights; in index order, so the same at any thread count.
+// The sums behind a ZoneWater, taken one fluid particle at a time, so that several zones can be measured
+// in one pass over the particles: the weight sin^2 across [x0, x1) (a particle's crossing changes it
+// smoothly) and the weighted velocity along the unit vector `along`.
+struct ZoneSum {
+    Real x0 = 0.0;
+    Real x1 = 0.0;
+    Vec along = Vec::Zero();
+    Real weight = 0.0;
+    Real momentum = 0.0;
+
+    ZoneSum(Real from, Real to, const Vec& direction) : x0(from), x1(to), along(direction) {}
+    // Adds a fluid particle at r with velocity v (nothing outside the zone).
+    void add(const Vec& r, const Vec& v) {
+        const Real x = r.x();
+        if (x < x0 || x >= x1) return;
+        const Real s = std::sin(M_PI * (x - x0) / (x1 - x0));
+        weight += s * s;
+        momentum += s * s * v.dot(along);
+    }
+    // The particles' area (dx^2 each) as a level above `depth`, and their weighted mean speed.
+    ZoneWater water(Real dx, Real depth) const;
+};
+
+// The fluid particles' ZoneSum over [x0, x1) as a ZoneWater; in index order, so the same at any thread
+// count.
 ZoneWater zoneWater(const ParticleSet& ps, Real x0, Real x1, Real dx, Real depth, const Vec& along);
 
 // The rate of change of the stream's speed for the water measured over the hold's zone [m/s^2].

@@ -87,6 +87,32 @@ TEST(CellGrid, PermutationIsAStableCountingSortByCell) {
     EXPECT_EQ(grid.cellStart(grid.numCellsX() * grid.numCellsY()), 300);
 }
 
+// A build over a subset of the points (the open channel's drop folded into the step's gather) gives the
+// order of a build over those points alone, named by their indices in the whole set.
+TEST(CellGrid, BuildOverASubsetOrdersItAsTheSubsetAlone) {
+    const std::vector<Point> x = randomPoints(400, 11);
+    std::vector<int> subset;
+    std::vector<Point> alone;
+    for (int i = 0; i < 400; ++i) {
+        if (i % 7 == 3 || i % 11 == 0) continue; // dropped
+        subset.push_back(i);
+        alone.push_back(x[i]);
+    }
+    const Box box{Point(0, 0), Point(1, 1)};
+    CellGrid whole, part;
+    whole.build(alone, 0.1, box);
+    part.build(x, 0.1, box, subset);
+    ASSERT_EQ(part.permutation().size(), subset.size());
+    for (size_t k = 0; k < subset.size(); ++k) {
+        EXPECT_EQ(part.permutation()[k], subset[whole.permutation()[k]]) << "position " << k;
+        EXPECT_EQ(part.cellOf(k), whole.cellOf(k));
+    }
+    for (int c = 0; c <= whole.numCellsX() * whole.numCellsY(); ++c)
+        ASSERT_EQ(part.cellStart(c), whole.cellStart(c)) << "cell " << c;
+    part.build(x, 0.1, box, {});
+    EXPECT_TRUE(part.permutation().empty());
+}
+
 TEST(NeighborCount, MatchesBruteForceWithoutSelf) {
     const std::vector<Point> x = randomPoints(500, 7);
     CellGrid grid;

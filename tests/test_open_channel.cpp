@@ -91,8 +91,20 @@ TEST(OpenChannel, ExchangeKeepsTheBufferWholeAndDropsWhatLeaves) {
     ps.add(Vec(-0.31, -0.1), Vec(-2.0, 0.0), 1002.0, 0.01, ParticleType::Buffer); // past the outflow buffer
     ps.add(Vec(-0.51, -0.6), Vec(-2.0, 0.0), 1003.0, 0.01, ParticleType::Body);   // past the belt's start
     ps.add(Vec(5.0, -0.1), Vec(-2.0, 0.0), 1000.0, 0.01, ParticleType::Fluid);    // in the channel
+    ParticleSet kept = ps; // the exchange that leaves the gather to its caller (Simulation::step)
+    OpenChannel other = c;
+    std::vector<int> keep;
+    ASSERT_TRUE(other.exchange(kept, 0.0, keep));
+    EXPECT_EQ(kept.size(), 7) << "the particles to drop are still there";
+    EXPECT_EQ(keep, (std::vector<int>{0, 1, 2, 4, 5, 6})) << "all but the one past the outflow buffer";
+    kept.keepOnly(keep);
     c.exchange(ps, 0.0);
     ASSERT_EQ(ps.size(), 6); // one dropped, one added
+    EXPECT_EQ(kept.id, ps.id);
+    EXPECT_EQ(kept.r, ps.r);
+    EXPECT_EQ(kept.v, ps.v);
+    EXPECT_FALSE(other.exchange(kept, 0.0, keep)) << "none left to drop";
+    EXPECT_TRUE(keep.empty());
     std::set<int> ids(ps.id.begin(), ps.id.end());
     EXPECT_EQ(ids.size(), 6u) << "ids stay unique";
     EXPECT_EQ(ids.count(3), 0u) << "the particle past the outflow buffer is dropped";
