@@ -44,3 +44,22 @@ TEST(MlsFilter, SmoothsANoisyDensity) {
             EXPECT_LT(std::abs(p.rho[a] - 1000.0), 2.5);
         }
 }
+
+// Particles on one line: A_a is singular (no spread across the line), so the filter falls back to
+// Shepard's weighted mean, which lies between the neighbours' densities (a solve of the singular system
+// would give round-off's values instead).
+TEST(MlsFilter, ShepardFallbackOnALineOfParticles) {
+    const Real dx = 0.01;
+    ParticleSet ps;
+    for (int i = 0; i < 9; ++i)
+        ps.add(Vec(0.1 + i * dx, 0.1), Vec::Zero(), 1000.0 + 3.0 * i * i, 1000.0 * dx * dx,
+               ParticleType::Fluid);
+    Simulation sim(ps, freeSettings(dx));
+    filterDensityMls(sim.particles(), sim.grid(), sim.kernel());
+    const ParticleSet& p = sim.particles();
+    for (int a = 0; a < p.size(); ++a) {
+        EXPECT_TRUE(std::isfinite(p.rho[a]));
+        EXPECT_GE(p.rho[a], 1000.0);
+        EXPECT_LE(p.rho[a], 1000.0 + 3.0 * 64);
+    }
+}
