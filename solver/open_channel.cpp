@@ -147,7 +147,7 @@ bool OpenChannel::exchange(ParticleSet& ps, Real t, std::vector<int>& keep) {
 
 void OpenChannel::exchange(ParticleSet& ps, Real t) {
     std::vector<int> keep;
-    if (exchange(ps, t, keep)) ps.keepOnly(keep);
+    if (exchange(ps, t, keep)) ps.reorder(keep, false);
 }
 
 void OpenChannel::applyBoundaryVelocity(ParticleSet& ps, Real t) const {

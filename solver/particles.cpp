@@ -23,18 +23,16 @@ void ParticleSet::add(const Vec& position, const Vec& velocity, Real density, Re
 void ParticleSet::reorder(const std::vector<int>& perm, bool carryStepStart) {
     const int n = static_cast<int>(perm.size());
     forEachField(*this, [&](std::string_view, FieldRole role, auto& field) {
-        if (role == FieldRole::Scratch || (role == FieldRole::StepStart && !carryStepStart)) return;
         if (!inUse(role, field)) return;
+        if (role == FieldRole::Scratch || (role == FieldRole::StepStart && !carryStepStart)) {
+            field.resize(n); // not carried, but every field keeps every particle
+            return;
+        }
         std::decay_t<decltype(field)> sorted(n);
 #pragma omp parallel for schedule(static)
         for (int k = 0; k < n; ++k) sorted[k] = field[perm[k]];
         field.swap(sorted);
     });
-}
-
-void ParticleSet::keepOnly(const std::vector<int>& keep) {
-    reorder(keep, false);
-    resize(static_cast<int>(keep.size())); // the fields a reorder does not carry
 }
 
 } // namespace sph

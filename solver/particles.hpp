@@ -82,11 +82,10 @@ struct ParticleSet {
     void resize(int n);
     // Appends one particle with the given state; the other fields are zero.
     void add(const Vec& position, const Vec& velocity, Real density, Real mass, ParticleType t);
-    // Gathers every field with a role in `roles` through perm (new index k takes old perm[k]); a perm
-    // shorter than the set drops the particles it does not name.
+    // Gathers the state, the history and (with carryStepStart) the step-start copies through perm (new
+    // index k takes old perm[k]); the other fields are only resized. A perm shorter than the set drops the
+    // particles it does not name.
     void reorder(const std::vector<int>& perm, bool carryStepStart);
-    // Keeps only the particles in `keep` (ascending), every field but the step-start copies (between steps).
-    void keepOnly(const std::vector<int>& keep);
     // Integrated by the fluid's equations.
     bool isFluid(int i) const { return type[i] == ParticleType::Fluid; }
     // Fluid to the pair sums of its neighbours: fluid or an open boundary's buffer.

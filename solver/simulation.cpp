@@ -58,7 +58,6 @@ void Simulation::rebuildGrid(bool carryStepStart, const std::vector<int>* keep) 
         grid_.build(ps_.r, cellSize, settings_.domain);
     }
     ps_.reorder(grid_.permutation(), carryStepStart);
-    if (keep) ps_.resize(static_cast<int>(keep->size())); // the fields a reorder does not carry
     // The list's pairs reach the padded support, so it stays valid as long as the grid does.
     if (settings_.pairLoop == PairLoop::Symmetric) halfList_.build(ps_.r, grid_, kernel_.radius() + skin_);
     // A build at a step's start is followed by saveStepStart, whose rStart holds its positions.

@@ -97,7 +97,7 @@ TEST(OpenChannel, ExchangeKeepsTheBufferWholeAndDropsWhatLeaves) {
     ASSERT_TRUE(other.exchange(kept, 0.0, keep));
     EXPECT_EQ(kept.size(), 7) << "the particles to drop are still there";
     EXPECT_EQ(keep, (std::vector<int>{0, 1, 2, 4, 5, 6})) << "all but the one past the outflow buffer";
-    kept.keepOnly(keep);
+    kept.reorder(keep, false);
     c.exchange(ps, 0.0);
     ASSERT_EQ(ps.size(), 6); // one dropped, one added
     EXPECT_EQ(kept.id, ps.id);

@@ -68,6 +68,7 @@ TEST(ParticleSet, HistoryInUseFollowsTheParticles) {
     ps.reorder({3, 1, 2}, false); // drops particle 0
     EXPECT_EQ(ps.rhoPrevious, (std::vector<Real>{13.0, 11.0, 12.0}));
     EXPECT_EQ(ps.vPrevious[0], Vec(3, 1));
+    EXPECT_EQ(ps.p.size(), 3u) << "a field the reorder does not carry still has every particle";
     ps.add(Vec(9, 0), Vec::Zero(), 1000.0, 1.0, ParticleType::Fluid);
     ASSERT_EQ(ps.rhoPrevious.size(), 4u);
     EXPECT_EQ(ps.rhoPrevious[3], 0.0);
