@@ -1,8 +1,8 @@
 // Long validation of the transom stern against physical bounds (VALIDATION.md section 3), at the
 // default T/dx = 3 (label validation_long, not in the suite): Fn_T = 2 and 2.5 run side by side, one
-// thread each, about 26 minutes on 2 cores; Fn_T = 3; the regime's order (Fn_T = 1.75 and 3); and at
-// T/dx = 6 the wet transom at Fn_T = 1.0 and the order against 1.5 (about 10 minutes), and the order
-// of 1.5 and 2.5 in the held channel (about 40 minutes).
+// thread each (about 4 minutes on 2 cores with session 33's code); Fn_T = 3 (about 11 minutes); and at
+// T/dx = 6 the wet transom at Fn_T = 1.0 and the order against 1.5 (about 4 minutes), and the order of
+// 1.5 and 2.5 in the held channel (about 20 minutes).
 #include "transom_validation.hpp"
 
 #include <thread>
@@ -32,10 +32,11 @@ std::pair<TransomRun, TransomRun> sideBySide(First first, Second second) {
 
 // The bounds of tests/transom_validation.hpp at both Froude numbers, the transom drier at Fn_T = 2.5
 // than at 2, and the Froude number the body meets. Its runs are the default runs of README.md (bitwise:
-// the same particles at any thread count); in the held channel (2026-12-21) they pass the bounds and the
-// bottom's check, and fail the other two: the Froude number over T + level, 1.87 and 2.25 (the level
-// ahead, 0.14 and 0.24 T, with the water at U), and the order, dry 98.7% at Fn_T 2 against 98.1% at 2.5
-// (both faces dry at T/dx = 3: "The wet transom needs the resolution"). Towed they failed the first.
+// the same particles at any thread count); with the code of session 33 they pass the bottom's check and
+// every bound but Fn_T 2.5's lambda/lambda0, 1.08 > 1.05 (the breaking first crest's slow cycle at T/dx
+// 3: cases/transom/README.md, "The developed wake"), and fail the other two: the Froude number over T +
+// level, 1.87 and 2.25 (the level ahead, 0.14 and 0.24 T, with the water at U), and the order, dry 96.0%
+// at Fn_T 2 against 94.3% at 2.5 (both faces dry at T/dx = 3: "The wet transom needs the resolution").
 TEST(TransomValidation, Froude2And25AgainstPhysicalBounds) {
     const auto [fn2, fn25] = sideBySide([] { return sph::test::runTransom(2.0, kResolution); },
                                         [] { return sph::test::runTransom(2.5, kResolution); });
@@ -99,13 +100,14 @@ TEST(TransomValidation, WetTransomAndRegimeOrderAtSixParticlesPerDraft) {
 }
 
 // The regime's order in the default tank, the held channel, at T/dx = 6 in the regime map's layout (2
-// lambda0 of travel before a window of 1 lambda0; cases/transom/README.md, "The held channel at T/dx =
-// 6"): Fn_T = 1.5 against 2.5, side by side, one thread each, about 40 minutes (2.5's run). Its runs take
-// the map's options (the map, 2026-12-21: dry 39% (halves 7%, 71%) and 100% (100%, 100%); the test,
-// session 28: the same, passed in 43 minutes). Bound: drier at 2.5 beyond the window's error (Peltonen et al.
-// 2021: wet at 1.75, critical at 2.66; Vanden-Broeck 1980: steady dry-transom flow only above about 2.2); the
-// model's 1.5 is dry a good part of the time where the LES's is wet, which the same README puts down to the
-// resolution. The bottom stays wetted at both (issue 19, item 1).
+// lambda0 of travel before a window of 1 lambda0; cases/transom/README.md, "The ventilation regime"):
+// Fn_T = 1.5 against 2.5, side by side, one thread each, about 20 minutes (2.5's run). Its runs take the
+// map's options (the map of session 33: dry 68% (halves 50%, 86%) and 100% (100%, 100%); session 27's
+// code: 39% (7%, 71%) and 100%, and the test passed in 43 minutes). Bound: drier at 2.5 beyond the
+// window's error (Peltonen et al. 2021: wet at 1.75, critical at 2.66; Vanden-Broeck 1980: steady
+// dry-transom flow only above about 2.2); the model's 1.5 is dry a good part of the time where the LES's
+// is wet, which the same README puts down to the resolution. The bottom stays wetted at both (issue 19,
+// item 1).
 TEST(TransomValidation, RegimeOrderInTheHeldChannelAtSixParticlesPerDraft) {
     const auto mapPoint = [](double froude) {
         TransomParams p;
