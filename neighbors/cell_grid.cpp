@@ -8,18 +8,20 @@
 namespace sph::neighbors {
 
 void CellGrid::build(const std::vector<Point>& x, double cellSize, const Box& box) {
-    setUp(cellSize, box);
-    countPoints(x, nullptr);
-    scanCounts();
-    scatterPoints(nullptr);
+    buildOver(x, cellSize, box, nullptr);
 }
 
 void CellGrid::build(const std::vector<Point>& x, double cellSize, const Box& box,
                      const std::vector<int>& subset) {
+    buildOver(x, cellSize, box, &subset);
+}
+
+void CellGrid::buildOver(const std::vector<Point>& x, double cellSize, const Box& box,
+                         const std::vector<int>* subset) {
     setUp(cellSize, box);
-    countPoints(x, &subset);
+    countPoints(x, subset);
     scanCounts();
-    scatterPoints(&subset);
+    scatterPoints(subset);
 }
 
 void CellGrid::setUp(double cellSize, const Box& box) {

@@ -95,6 +95,9 @@ class CellGrid {
 
   private:
     int cellIndex(const Point& p) const;
+    // Both builds: over every point of x (subset null) or over x[(*subset)[i]] only.
+    void buildOver(const std::vector<Point>& x, double cellSize, const Box& box,
+                   const std::vector<int>* subset);
     void setUp(double cellSize, const Box& box);
     void countPoints(const std::vector<Point>& x, const std::vector<int>* subset);
     void scanCounts();
