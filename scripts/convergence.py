@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """The transom's metrics against resolution, with the grid convergence index.
 
-usage: scripts/convergence.py [--window-tool PATH] [--csv OUT.csv] RUN_DIR RUN_DIR RUN_DIR ...
+usage: scripts/convergence.py [--window-tool PATH] [--csv OUT.csv] [--develop D --window W] RUN_DIR ...
 
 Each RUN_DIR is a finished transom run (sph_omp --case transom... --resolution R) of one Froude number,
 tank and physics; the runs differ in resolution only. For every metric the script prints (markdown on
 stdout, and one CSV row per metric with --csv):
-- its value at each resolution, with the spread of the window's two halves (|first - second|, each
+- its value at each resolution (the run's own window, or with --develop and --window the window of W
+  lambda0 from D lambda0 of travel, recomputed by sph_transom_window: runs carried on past the default
+  window), with the spread of the window's two halves (|first - second|, each
   half recomputed from the run's eta.csv by sph_transom_window) as its statistical error;
 - for the three finest resolutions: Roache's grid convergence index with the safety factor 1.25 of
   ITTC 7.5-03-01-01 (three grids). R = e21 / e32 with e21 = f1 - f2 and e32 = f2 - f3 (1 the finest),
@@ -54,10 +56,12 @@ def window_rows(tool, run, *args):
     return list(csv.DictReader(io.StringIO(out)))
 
 
-def halves(tool, run):
-    """The window tool's rows for the first and the second half of the run's own window."""
-    own = window_rows(tool, run)[0]
-    develop, window = float(own["develop_over_lambda0"]), float(own["window_over_lambda0"])
+def halves(tool, run, develop=None, window=None):
+    """The window tool's rows for the first and the second half of the run's own window, or of the
+    window of `window` lambda0 from `develop`."""
+    if develop is None:
+        own = window_rows(tool, run)[0]
+        develop, window = float(own["develop_over_lambda0"]), float(own["window_over_lambda0"])
     rows = window_rows(tool, run, "--develop", str(develop), str(develop + window / 2),
                        "--window", str(window / 2))
     return rows[0], rows[1]
@@ -110,11 +114,18 @@ def main():
     ap.add_argument("--window-tool", default=os.path.join(os.path.dirname(__file__), "..", "build",
                                                           "sph_transom_window"))
     ap.add_argument("--csv")
+    ap.add_argument("--develop", type=float, help="the window's start, travel after the ramp [lambda0]")
+    ap.add_argument("--window", type=float, help="the window's length [lambda0]")
     a = ap.parse_args()
+    if (a.develop is None) != (a.window is None):
+        sys.exit("convergence.py: --develop and --window go together")
     runs = []
     for run in a.runs:
         m = read_metrics(run)
-        runs.append((m["resolution_T_over_dx"], run, m, halves(a.window_tool, run)))
+        if a.develop is not None:
+            row = window_rows(a.window_tool, run, "--develop", str(a.develop), "--window", str(a.window))[0]
+            m.update({name: float(row[column]) for name, column, _ in METRICS if column in row})
+        runs.append((m["resolution_T_over_dx"], run, m, halves(a.window_tool, run, a.develop, a.window)))
     runs.sort(key=lambda x: x[0])
     froudes = {m["froude"] for _, _, m, _ in runs}
     if len(froudes) != 1:

@@ -1,6 +1,6 @@
 // Long validation of the transom stern against physical bounds (VALIDATION.md section 3), at the
 // default T/dx = 3 (label validation_long, not in the suite): Fn_T = 2 and 2.5 run side by side, one
-// thread each (about 4 minutes on 2 cores with session 33's code); Fn_T = 3 (about 11 minutes); and at
+// thread each (about 6 minutes on 2 cores with session 34's code); Fn_T = 3 (about 11 minutes); and at
 // T/dx = 6 the wet transom at Fn_T = 1.0 and the order against 1.5 (about 4 minutes), and the order of
 // 1.5 and 2.5 in the held channel (about 20 minutes).
 #include "transom_validation.hpp"
@@ -32,11 +32,12 @@ std::pair<TransomRun, TransomRun> sideBySide(First first, Second second) {
 
 // The bounds of tests/transom_validation.hpp at both Froude numbers, the transom drier at Fn_T = 2.5
 // than at 2, and the Froude number the body meets. Its runs are the default runs of README.md (bitwise:
-// the same particles at any thread count); with the code of session 33 they pass the bottom's check and
-// every bound but Fn_T 2.5's lambda/lambda0, 1.08 > 1.05 (the breaking first crest's slow cycle at T/dx
-// 3: cases/transom/README.md, "The developed wake"), and fail the other two: the Froude number over T +
-// level, 1.87 and 2.25 (the level ahead, 0.14 and 0.24 T, with the water at U), and the order, dry 96.0%
-// at Fn_T 2 against 94.3% at 2.5 (both faces dry at T/dx = 3: "The wet transom needs the resolution").
+// the same particles at any thread count); with the code of session 34 (Fn_T 2.5's window of 4 lambda0)
+// they pass the bottom's check, every bound (Fn_T 2.5's lambda/lambda0 0.942; 1.08 over session 33's
+// window of 2 lambda0, one phase of the breaking crest's slow cycle at T/dx 3: cases/transom/README.md,
+// "The developed wake") and the order (dry 96.0% at Fn_T 2 against 97.1% at 2.5, within the window's
+// error: both faces dry at T/dx = 3, "The wet transom needs the resolution"), and fail the Froude number
+// over T + level, 1.87 and 2.27 (the level ahead, 0.14 and 0.21 T, with the water at U).
 TEST(TransomValidation, Froude2And25AgainstPhysicalBounds) {
     const auto [fn2, fn25] = sideBySide([] { return sph::test::runTransom(2.0, kResolution); },
                                         [] { return sph::test::runTransom(2.5, kResolution); });

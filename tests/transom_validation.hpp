@@ -145,7 +145,11 @@ inline void expectWaterOnTheBottom(const TransomRun& run, bool fullCriteria) {
 // stem); the held channel, the default since 2026-12-21, holds the water's speed ahead at U but not its
 // level, the afflux of the body's drag (0.11-0.14 and 0.15-0.23 T: 1.87-1.89 and 2.25-2.34 over two
 // realisations at T/dx = 3, cases/transom/README.md, "The stream held"), so it fails still (the
-// default runs: 1.87, 2.25): the long validation checks it, the suite prints it.
+// default runs: 1.87, 2.27): the long validation checks it, the suite prints it. At Fn_T 2 that level
+// is the finite depth's own: a body towed through a tank without ends, 0.4 lambda0 deep, holds the water
+// ahead at D / (2 rho g d (1 - U / sqrt(g d))) (linear long-wave theory), 0.121 T for its drag of 0.90
+// rho g T^2, and meets 1.89: passing asks for deeper water (cases/transom/README.md, "The developed
+// wake").
 inline void expectTheBodyMeetsItsFroudeNumber(const TransomRun& run, double froude) {
     const cases::TransomResults& r = run.results;
     std::cout << "  Froude number met " << r.effectiveFroude << " (towed at " << froude << "), level ahead "

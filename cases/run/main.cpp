@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
     app.add_option("--window", o.window,
                    "Transom: the body's travel during the averaging window of the wake's statistics "
                    "[lambda0] (the towed tank grows with it); default 3 below Fn_T = 2.25 (an intermittently "
-                   "wet transom), else 2");
+                   "wet transom), else 4 (the breaking crest's slow cycle)");
     app.add_option("--develop", o.develop,
                    "Transom: the body's travel after the ramp before the averaging window opens [lambda0] "
                    "(towed: the developed wake behind the transom is about half of it, and the tank grows "

@@ -112,10 +112,13 @@ TransomLayout transomLayout(const TransomParams& p);
 // point `ahead` in front of the bow, which follows the layout's transomX(t) + bodyLength.
 double farWallEchoTime(const TransomLayout& L, double bodyLength, double ahead);
 
-// The averaging window's travel / lambda0: p.windowLengths if set, else 3 below Fn_T = 2.25 and 2 above.
+// The averaging window's travel / lambda0: p.windowLengths if set, else 3 below Fn_T = 2.25 and 4 above.
 // Below about 2.2-2.3 no steady dry-transom flow exists (VALIDATION.md section 3): the transom is wet
 // in bursts of 1-3 s that a window of 1 lambda0 (4 s at Fn_T = 2) samples by chance (dry 28% in one
-// run, 78% in one with D 2% larger; 95% over 3 lambda0; README.md here).
+// run, 78% in one with D 2% larger; 95% over 3 lambda0; README.md here). Above, the breaking first
+// crest, the drag and the level ahead swing in a slow cycle of about 5 lambda0 of travel (Fn_T 2.5, T/dx
+// 3), which a window of 2 lambda0 sampled at one phase (lambda/lambda0 0.85-1.08; README.md here, "The
+// developed wake").
 double windowLengthsOf(const TransomParams& p);
 
 // The body outline: x in [transom, transom + L_b], y from the bottom (-T, rising linearly to 0 over

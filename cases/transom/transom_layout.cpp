@@ -27,7 +27,7 @@ double TransomLayout::bodySpeed(double t) const {
 
 double windowLengthsOf(const TransomParams& p) {
     if (p.windowLengths > 0.0) return p.windowLengths;
-    return p.froude < 2.25 ? 3.0 : 2.0;
+    return p.froude < 2.25 ? 3.0 : 4.0;
 }
 
 TransomLayout transomLayout(const TransomParams& p) {
