@@ -52,8 +52,10 @@ def read_metrics(run):
 
 
 def window_rows(tool, run, *args):
-    out = subprocess.run([tool, run, *args], check=True, capture_output=True, text=True).stdout
-    return list(csv.DictReader(io.StringIO(out)))
+    done = subprocess.run([tool, run, *args], capture_output=True, text=True)
+    if done.returncode != 0:
+        sys.exit("convergence.py: %s: %s" % (run, done.stderr.strip() or "the window tool failed"))
+    return list(csv.DictReader(io.StringIO(done.stdout)))
 
 
 def halves(tool, run, develop=None, window=None):
