@@ -315,9 +315,10 @@ TEST(Transom, PaperSchemeAndItsRefinements) {
     EXPECT_EQ(refined.settings.integrator, Integrator::Verlet);
 }
 
-// The averaging window: 3 lambda0 of travel below Fn_T = 2.25 (an intermittently wet transom), 4 above
-// (the breaking crest's slow cycle of about 5 lambda0), unless set; the layout's window lasts that travel at U, and --window overrides it.
-TEST(Transom, WindowIsLongerBelowFroude225) {
+// The averaging window: 3 lambda0 of travel below Fn_T = 2.25 (an intermittently wet transom), 4 from
+// 2.25 on (the breaking crest's slow cycle of about 5 lambda0), unless set; the layout's window lasts
+// that travel at U, and --window overrides it.
+TEST(Transom, WindowIsThreeBelowFroude225AndFourFromIt) {
     TransomParams p;
     for (const auto& [froude, window] : {std::pair{2.0, 3.0}, std::pair{2.5, 4.0}, std::pair{3.0, 4.0}}) {
         p.froude = froude;

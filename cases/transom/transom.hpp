@@ -117,7 +117,7 @@ double farWallEchoTime(const TransomLayout& L, double bodyLength, double ahead);
 // in bursts of 1-3 s that a window of 1 lambda0 (4 s at Fn_T = 2) samples by chance (dry 28% in one
 // run, 78% in one with D 2% larger; 95% over 3 lambda0; README.md here). Above, the breaking first
 // crest, the drag and the level ahead swing in a slow cycle of about 5 lambda0 of travel (Fn_T 2.5, T/dx
-// 3), which a window of 2 lambda0 sampled at one phase (lambda/lambda0 0.85-1.08; README.md here, "The
+// 3), which a window of 2 lambda0 sampled at one phase (lambda/lambda0 0.83-1.08; README.md here, "The
 // developed wake").
 double windowLengthsOf(const TransomParams& p);
 
