@@ -10,8 +10,8 @@
 // level: 1.90 and 2.30 by the probe's (U - u) / sqrt(g (T + level)); in the towed tank of before 1.86 and
 // 2.28, its surge); the long validation checks it. The transom's order (drier at Fn_T = 2.5 than at 2)
 // is not checked here: at T/dx = 2 the face holds no water of its own at either (dry 96.7% and 93.9% in
-// the held channel, session 34; towed 91.4% and 93.6% with the ramp bow, 90.1% and 87.3% with the stem), so T/dx = 2
-// cannot tell them apart;
+// the held channel, session 34; towed 91.4% and 93.6% with the ramp bow, 90.1% and 87.3% with the
+// stem), so T/dx = 2 cannot tell them apart;
 // the first crest with the ramp: a1/T 0.79-0.85 at Fn_T = 2 over three realisations (c0 x 1, 1 +- 1e-7),
 // where the stem's 0.35-0.53 fell below the bound in four of five (tests/README.md);
 // the regime's order is checked at T/dx = 4.5 below, and 2.5 against 2 in the long validation (94.3%
