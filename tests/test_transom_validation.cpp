@@ -32,12 +32,10 @@ std::pair<TransomRun, TransomRun> sideBySide(First first, Second second) {
 
 // The bounds of tests/transom_validation.hpp at both Froude numbers, the transom drier at Fn_T = 2.5
 // than at 2, and the Froude number the body meets. Its runs are the default runs of README.md (bitwise:
-// the same particles at any thread count); with the code of session 34 (Fn_T 2.5's window of 4 lambda0)
-// they pass the bottom's check, every bound (Fn_T 2.5's lambda/lambda0 0.942; 1.08 over session 33's
-// window of 2 lambda0, one phase of the breaking crest's slow cycle at T/dx 3: cases/transom/README.md,
-// "The developed wake") and the order (dry 96.0% at Fn_T 2 against 97.1% at 2.5, within the window's
-// error: both faces dry at T/dx = 3, "The wet transom needs the resolution"), and fail the Froude number
-// over T + level, 1.87 and 2.27 (the level ahead, 0.14 and 0.21 T, with the water at U).
+// the same particles at any thread count). In the channel lambda0 / 2 deep (session 35) they pass the
+// bottom's check, every bound (lambda/lambda0 0.915 and 0.879), the order (dry 86.7% at Fn_T 2 against
+// 90.4% at 2.5) and Fn_T 2's Froude number over T + level (1.92, the level ahead 0.088 T), and fail Fn_T
+// 2.5's (2.35, the level 0.135 T). In the channel 0.4 lambda0 deep (session 34) both failed (1.87, 2.27).
 TEST(TransomValidation, Froude2And25AgainstPhysicalBounds) {
     const auto [fn2, fn25] = sideBySide([] { return sph::test::runTransom(2.0, kResolution); },
                                         [] { return sph::test::runTransom(2.5, kResolution); });

@@ -102,16 +102,24 @@ TEST(Transom, ChannelLayoutHoldsTheWakeAheadOfTheDampingZone) {
     }
 }
 
-// The default tank is the open channel 0.4 lambda0 deep with 4 lambda0 of travel before the window and
-// the stream held at U over the probe's water ahead of the bow; --tank towed gives the towed tank's own
-// depth (lambda0 / 3) and travel (6 lambda0), and --depth and --develop still refine either.
+// The default tank is the open channel lambda0 / 2 deep (VALIDATION.md's depth) with 4 lambda0 of
+// travel before the window and the stream held at U over the probe's water ahead of the bow; --tank
+// towed gives the towed tank's own depth (lambda0 / 3) and travel (6 lambda0), and --depth and --develop
+// still refine either. Water deeper than 0.4 lambda0 takes c0 up by sqrt(depth / 0.4 lambda0), so that
+// its hydrostatic compression g d / c0^2 stays 0.8 pi % (under VALIDATION.md's density bound of 3%).
 TEST(Transom, DefaultTankIsTheHeldChannelAndTowedKeepsItsOwnSizes) {
     const CaseSetup channel = makeTransomSetup(TransomParams{}, RunOverrides{}, "transom_fn2.5");
     const TransomLayout L = transomLayout(TransomParams{});
     ASSERT_TRUE(channel.channel.has_value());
     EXPECT_TRUE(L.channel);
-    EXPECT_NEAR(L.depth, 0.4 * L.lambda0, L.dx);
+    EXPECT_NEAR(L.depth, 0.5 * L.lambda0, L.dx);
     EXPECT_NEAR(L.windowStart, L.rampTime + 4.0 * L.lambda0 / L.U, 1e-9 * L.windowStart);
+    const double c0 = channel.settings.eos.c0;
+    EXPECT_NEAR(c0, 10.0 * std::sqrt(1.25) * L.U, 1e-9 * c0);
+    EXPECT_NEAR(L.g * 0.5 * L.lambda0 / (c0 * c0), 0.008 * M_PI, 1e-12); // the compression, as at 0.4
+    TransomParams shallow;
+    shallow.depthOverLambda0 = 0.3;
+    EXPECT_EQ(soundSpeedFactorOf(shallow), 10.0) << "shallower than 0.4 lambda0: c0 stays 10 U";
     EXPECT_EQ(channel.channel->hold.speed, L.U);
     EXPECT_EQ(channel.channel->hold.start, L.rampTime);
     const double bow = L.transomStart + TransomParams{}.bodyLength * L.T;
@@ -125,6 +133,7 @@ TEST(Transom, DefaultTankIsTheHeldChannelAndTowedKeepsItsOwnSizes) {
     setTank(q, Tank::Towed);
     const TransomLayout T = transomLayout(q);
     EXPECT_NEAR(T.depth, T.lambda0 / 3.0, T.dx);
+    EXPECT_EQ(tank.settings.eos.c0, 10.0 * T.U);
     EXPECT_NEAR(T.windowStart, T.rampTime + 6.0 * T.lambda0 / T.U, 1e-9 * T.windowStart);
     EXPECT_EQ(tank.endTime, T.endTime);
     RunOverrides off;
@@ -207,8 +216,9 @@ TEST(Transom, BodySurfaceHasNoHoles) {
 
 // The transom's walls hold suction (extrapolated pressure, no floor) with Monaghan's repulsion of
 // strength g T, free slip (no artificial viscosity against them), with particle shifting (A = 0.08) of
-// the fluid below rho0 g T and alpha 0.01, at every resolution, the paper's (the dx of its 480,000
-// particles) included; the options override them.
+// the fluid below rho0 g T and alpha 0.01 at c0 = 10 U (both in proportion to 10 U / c0 at another
+// depth's c0: the same viscosity alpha h c0 / 8 and shift per unit of time), at every resolution, the
+// paper's (the dx of its 480,000 particles) included; the options override them.
 TEST(Transom, WallsAndShiftingAtEveryResolution) {
     TransomParams p;
     p.froude = 2.5;
@@ -236,11 +246,14 @@ TEST(Transom, WallsAndShiftingAtEveryResolution) {
         EXPECT_FALSE(s->settings.boundaryDensityFloor);
         EXPECT_EQ(s->settings.wallSuctionTop, 0.0);              // suction only below the still level
         EXPECT_DOUBLE_EQ(s->settings.wallRepulsion, 9.81 * 2.0); // g T, T = 2 m
-        EXPECT_EQ(s->settings.shifting, 0.08);
+        const double atC0 = 10.0 * s->referenceSpeed / s->settings.eos.c0; // 1 towed, 1 / sqrt(1.25) deep
+        EXPECT_DOUBLE_EQ(s->settings.shifting, 0.08 * atC0);
         EXPECT_DOUBLE_EQ(s->settings.shiftingMaxPressure, 1000.0 * 9.81 * 2.0); // rho0 g T
         EXPECT_EQ(s->settings.boundaryViscosity, 0.0);
-        EXPECT_EQ(s->settings.alpha, 0.01);
+        EXPECT_DOUBLE_EQ(s->settings.alpha, 0.01 * atC0);
     }
+    EXPECT_EQ(setup.settings.alpha, 0.01) << "the towed tank, lambda0 / 3 deep, keeps c0 = 10 U";
+    EXPECT_EQ(setup.settings.shifting, 0.08);
     RunOverrides dynamic;
     dynamic.boundary = BoundaryModel::Dynamic;
     dynamic.boundaryFloor = true;

@@ -142,14 +142,13 @@ inline void expectWaterOnTheBottom(const TransomRun& run, bool fullCriteria) {
 // apart in Fn_T (Peltonen et al. 2021: wet at 1.75, critical at 2.66, dry at 3.17; steady dry flow from
 // about 2.2, Vanden-Broeck 1980), so 5% (0.1-0.125) keeps a run on its side of them. The closed tank's
 // surge failed it (1.82 and 2.12 for 2 and 2.5 at T/dx = 3 with the ramp bow, 1.73 and 2.12 with the
-// stem); the held channel, the default since 2026-12-21, holds the water's speed ahead at U but not its
-// level, the afflux of the body's drag (0.11-0.14 and 0.15-0.23 T: 1.87-1.89 and 2.25-2.34 over two
-// realisations at T/dx = 3, cases/transom/README.md, "The stream held"), so it fails still (the
-// default runs: 1.87, 2.27): the long validation checks it, the suite prints it. At Fn_T 2 that level
-// is the finite depth's own: a body towed through a tank without ends, 0.4 lambda0 deep, holds the water
-// ahead at D / (2 rho g d (1 - U / sqrt(g d))) (linear long-wave theory), 0.121 T for its drag of 0.90
-// rho g T^2, and meets 1.89: passing asks for deeper water (cases/transom/README.md, "The developed
-// wake").
+// stem); the held channel holds the water's speed ahead at U but not its level, which a body's drag D
+// holds at D / (2 rho g d (1 - U / sqrt(g d))) in a tank of depth d without ends (linear long-wave
+// theory; cases/transom/README.md, "The tank's depth"). 0.4 lambda0 deep (the default from 2026-12-21 to
+// 2026-12-24) Fn_T 2's level was that theory's (0.12-0.14 T against 0.121) and the body met 1.87; lambda0
+// / 2 deep, the default since, 0.088 T against 0.090 and the body meets 1.92. At Fn_T 2.5 the level is
+// 1.6 times the theory's (0.135 T against 0.085 at T/dx = 3; it falls with dx), so the body meets 2.35:
+// the long validation fails it there, and the suite prints it.
 inline void expectTheBodyMeetsItsFroudeNumber(const TransomRun& run, double froude) {
     const cases::TransomResults& r = run.results;
     std::cout << "  Froude number met " << r.effectiveFroude << " (towed at " << froude << "), level ahead "

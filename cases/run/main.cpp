@@ -83,10 +83,12 @@ int main(int argc, char** argv) {
                    "with it); default 6 towed, 4 in the channel");
     app.add_option("--depth", o.depth,
                    "Transom: the water's depth [lambda0]; a deeper one holds less water ahead of the bow "
-                   "(the afflux; towed, the surge) at proportionally more particles, and compresses the "
-                   "deep water by g d / c0^2 (2.5% at 0.4, 4.2% at 2/3 with c0 = 10 U); at 1/3 the towed "
-                   "tank is transcritical (U / sqrt(g d) = 0.69) and its surge grows through the run "
-                   "(cases/transom/README.md, \"The tank\"); default 0.4 in the channel, 1/3 towed");
+                   "(the afflux; towed, the surge) at proportionally more particles; deeper than 0.4 the "
+                   "case's c0 rises as sqrt(depth / 0.4) from 10 U (11.2 U at 0.5), and alpha and the "
+                   "shift fall as 1 / c0, so that the deep water's compression g d / c0^2 stays 2.5% and "
+                   "Re_eff stays; at 1/3 the towed tank is transcritical (U / sqrt(g d) = 0.69) and its "
+                   "surge grows through the run (cases/transom/README.md, \"The tank\"); default 0.5 in "
+                   "the channel, 1/3 towed");
     app.add_option(
         "--start-gap", o.startGap,
         "Transom, towed tank: the transom face's distance from the back wall at the start "
@@ -130,9 +132,10 @@ int main(int argc, char** argv) {
            "no wall repulsion, no particle shifting, no density diffusion, no tension control; the "
            "transom's alpha 0.02); default case")
         ->transform(sph::cases::choiceOf(sph::cases::schemesByName()));
-    app.add_option("--alpha", o.alpha,
-                   "Artificial viscosity coefficient alpha [-]; default: the case's (transom 0.01, dam break "
-                   "0.02, tank 0.1)");
+    app.add_option(
+        "--alpha", o.alpha,
+        "Artificial viscosity coefficient alpha [-]; default: the case's (transom 0.01 x 10 U / c0, "
+        "0.00894 at its default depth's 11.2 U; dam break 0.02, tank 0.1)");
     app.add_option(
         "--wall-repulsion", o.wallRepulsion,
         "Monaghan's repulsive force of wall/body particles on fluid closer than 0.8 dx, strength "
@@ -170,7 +173,10 @@ int main(int argc, char** argv) {
                    "default: the case's (transom 0, the others 1)");
     auto* c0 =
         app.add_option("--c0", o.c0, "Reference sound speed c0 [m/s]; default: c0-factor x reference speed");
-    auto* c0f = app.add_option("--c0-factor", o.c0Factor, "c0 / the case's reference speed [-]; default 10");
+    auto* c0f = app.add_option(
+        "--c0-factor", o.c0Factor,
+        "c0 / the case's reference speed [-]; default 10 (transom: 10 sqrt(depth / 0.4 lambda0) in "
+        "water deeper than 0.4 lambda0, 11.2 at the default 0.5)");
     c0->excludes(c0f);
     app.add_option("--cfl", o.cfl, "Courant number of the Monaghan & Kos time step [-]; default 0.2");
     app.add_option(

@@ -203,10 +203,11 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     SolverSettings& s = setup.settings;
     s.dx = L.dx;
     setup.referenceSpeed = L.U;
-    s.eos.c0 = p.c0Factor * L.U;
+    s.eos.c0 = soundSpeedFactorOf(p) * L.U;
+    const double atC0 = p.c0Factor / soundSpeedFactorOf(p); // alpha and shifting are given at c0Factor U
     // The paper leaves alpha free; its scheme here keeps the common 0.02 for waves (VALIDATION.md
     // section 4), the default here until 2026-12-17.
-    s.alpha = o.scheme == Scheme::Paper ? 0.02 : p.alpha;
+    s.alpha = o.scheme == Scheme::Paper ? 0.02 : p.alpha * atC0;
     const double wallTop = (p.freeboard + 1.0) * L.T;
     const double margin = (kWallLayers + 2) * L.dx + 2.0 * L.bufferWidth; // the channel's buffers and belt
     s.domain = {Vec(-margin, -L.depth - margin), Vec(L.tankLength + margin, wallTop + 3.0 * L.T)};
@@ -231,7 +232,7 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     // from slowing the water that leaves the transom; alpha 0.01 makes the transom drier at Fn_T = 2.5
     // than at 2 and keeps the wave inside its bounds (README.md here, "The water under the body").
     // --scheme paper restores the paper's model.
-    s.shifting = p.shifting;
+    s.shifting = p.shifting * atC0;
     s.shiftingMaxPressure = p.shiftingMaxPressure * s.eos.rho0 * L.g * L.T;
     s.boundaryViscosity = p.boundaryViscosity;
     s.measureForceOn = L.hullType(); // the drag

@@ -25,7 +25,7 @@ constexpr BowShape kRampBow = bowShapeOf(Bow::Ramp); // the default bow's length
 struct TankSizes {
     double depthOverLambda0, developLengths;
 };
-constexpr TankSizes kChannelSizes{0.4, 4.0};
+constexpr TankSizes kChannelSizes{0.5, 4.0};
 constexpr TankSizes kTowedSizes{1.0 / 3.0, 6.0};
 
 // Lengths in units of the draft T, times in units of T / U, unless stated.
@@ -38,9 +38,11 @@ struct TransomParams {
     double bowLength = kRampBow.bowLength; // length of the sloped bow / T: the bottom rises from -T to bowTop
     double bowTop = kRampBow.bowTop; // where the sloped bow meets the vertical stem, above still water / T
     double freeboard = 4.0;          // body top above still water / T (run-up U^2/2g 3.1 T, Fn 2.5)
-    // Water depth / lambda0 (the tank's default: setTank): the channel's 0.4 (U / sqrt(g d) = 0.63, the
-    // hydrostatic compression g d / c0^2 2.5% at c0 = 10 U; 2/3 would compress it 4.2%), the towed tank's
-    // 1/3 (transcritical, U / sqrt(g d) = 0.69: its surge grows; cases/transom/README.md, "The tank").
+    // Water depth / lambda0 (the tank's default: setTank): the channel's 0.5, VALIDATION.md's (U / sqrt(g
+    // d) = 0.56; the body's drag holds the water ahead of it D / (2 rho g d (1 - U / sqrt(g d))) above the
+    // still level, as in a tank without ends: at 0.4, the default until 2026-12-24, Fn_T 2's 0.12-0.14 T
+    // made the body meet Fn_T 1.87; cases/transom/README.md, "The tank's depth"), the towed tank's 1/3
+    // (transcritical, U / sqrt(g d) = 0.69: its surge grows; cases/transom/README.md, "The tank").
     double depthOverLambda0 = kChannelSizes.depthOverLambda0;
     double rampTime = 5.0;  // speed ramp (1 - cos) / 2 over this time [T / U]
     double startGap = 0.25; // initial transom distance from the back wall / lambda0
@@ -53,10 +55,12 @@ struct TransomParams {
     double stationSpacing = 0.5; // station spacing / T
     double sampleInterval = 0.5; // eta sampling interval [T / U]
     double outputInterval = 2.5; // frame interval [T / U]
-    double c0Factor = 10.0;      // c0 / U [-]
-    double alpha = 0.01;         // artificial viscosity [-] (Re_eff 185 at T/dx = 3; README.md here)
-    double wallRepulsion = 1.0;  // Monaghan's wall repulsion strength D / (g T) [-]
-    double shifting = 0.08;      // particle shifting coefficient A [-], 0 = off (cases/transom/README.md)
+    double c0Factor = 10.0;      // c0 / U in water up to 0.4 lambda0 deep [-] (soundSpeedFactorOf)
+    // alpha and the shifting coefficient are given at c0 = c0Factor U; the case scales both by c0Factor U /
+    // c0, so that alpha's viscosity alpha h c0 / 8 (Re_eff) and the shift per unit of time stay.
+    double alpha = 0.01;        // artificial viscosity [-] (Re_eff 185 at T/dx = 3; README.md here)
+    double wallRepulsion = 1.0; // Monaghan's wall repulsion strength D / (g T) [-]
+    double shifting = 0.08;     // particle shifting coefficient A [-], 0 = off (cases/transom/README.md)
     double shiftingMaxPressure = 1.0; // only fluid below this pressure is shifted / (rho0 g T) [-]
     double boundaryViscosity = 0.0;   // factor on alpha against walls and body [-]: 0 = free-slip walls
     Tank tank = Tank::Channel;        // at rest in an open channel, or towed through a closed tank
@@ -120,6 +124,12 @@ double farWallEchoTime(const TransomLayout& L, double bodyLength, double ahead);
 // 3), which a window of 2 lambda0 sampled at one phase (lambda/lambda0 0.83-1.08; README.md here, "The
 // developed wake").
 double windowLengthsOf(const TransomParams& p);
+
+// c0 / U: c0Factor, raised in water deeper than 0.4 lambda0 as sqrt(depth / 0.4 lambda0), so that the
+// deep water's hydrostatic compression g d / c0^2 stays 0.8 pi % (2.5%) at c0Factor 10 against
+// VALIDATION.md's density bound of 3% (g d / c0^2 = 2 pi (d / lambda0) (U / c0)^2): 11.18 at the channel's
+// 0.5 lambda0, 10 at the towed tank's 1/3.
+double soundSpeedFactorOf(const TransomParams& p);
 
 // The body outline: x in [transom, transom + L_b], y from the bottom (-T, rising linearly to 0 over
 // the bow) to the freeboard. True if (x, y) relative to the transom's x lies within it, shrunk by `inset`.

@@ -4,6 +4,7 @@
 #include "cases/geometry.hpp"
 #include "cases/transom/wake_metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -28,6 +29,11 @@ double TransomLayout::bodySpeed(double t) const {
 double windowLengthsOf(const TransomParams& p) {
     if (p.windowLengths > 0.0) return p.windowLengths;
     return p.froude < 2.25 ? 3.0 : 4.0;
+}
+
+double soundSpeedFactorOf(const TransomParams& p) {
+    constexpr double kUncompressedDepth = 0.4; // / lambda0: g d / c0^2 = 0.8 pi % at c0 = 10 U
+    return p.c0Factor * std::sqrt(std::max(1.0, p.depthOverLambda0 / kUncompressedDepth));
 }
 
 TransomLayout transomLayout(const TransomParams& p) {
