@@ -229,9 +229,13 @@ TEST(Transom, WallsAndShiftingAtEveryResolution) {
     setTank(towed, Tank::Towed);
     const CaseSetup setup = makeTransomSetup(towed, paper, "transom_fn2.5");
     // The paper's dx is that of its 480,000 particles in the towed tank of its size (lambda0 / 3 deep, 6
-    // lambda0 of travel and the window, half a lambda0 ahead of the bow at the end), in any other tank or
-    // travel too (here the default channel, one 2 lambda0 / 3 deep, and a shorter towed travel).
-    EXPECT_NEAR(setup.particles.size(), 480000, 0.05 * 480000);
+    // lambda0 of travel and a window of 2 lambda0 at Fn_T 2.5, half a lambda0 ahead of the bow at the
+    // end), in any other tank, travel or window too (here the default channel, one 2 lambda0 / 3 deep, a
+    // shorter towed travel and the default window of 4 lambda0): T/dx 10.1, as in session 31.
+    TransomParams paperTank = towed;
+    paperTank.windowLengths = 2.0;
+    EXPECT_NEAR(makeTransomSetup(paperTank, paper, "transom_fn2.5").particles.size(), 480000, 0.05 * 480000);
+    EXPECT_NEAR(p.draft / setup.settings.dx, 10.1, 0.05);
     TransomParams deep = p;
     deep.depthOverLambda0 = 2.0 / 3.0;
     TransomParams shorter = towed;

@@ -184,15 +184,17 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
         throw std::invalid_argument("--ahead-gap applies to the towed tank (the channel's inflow is "
                                     "a fixed distance ahead of the bow)");
     p.aheadGap = checkedOption(o.aheadGap, "--ahead-gap", 0.0, 20.0, p.aheadGap, "lambda0");
-    // The paper's dx is that of its 480,000 particles in the towed tank of its size (the default tank:
-    // lambda0 / 3 deep, 6 lambda0 of travel and the window, half a lambda0 ahead of the bow at the end;
-    // about the paper's 260 T x 20 T at Fn_T = 2.5), in any tank and at any travel.
+    // The paper's dx is that of its 480,000 particles in the towed tank of its size (lambda0 / 3 deep, 6
+    // lambda0 of travel and a window of 3 lambda0 below Fn_T 2.25 and 2 from it, half a lambda0 ahead of
+    // the bow at the end; about the paper's 260 T x 20 T at Fn_T = 2.5), in any tank, at any travel and
+    // window: T/dx 14.8 at Fn_T 2, 10.1 at 2.5 (the window of 4 lambda0 from 2.25, session 34's default,
+    // had coarsened it to 9.1 there until session 35).
     TransomParams towed = p;
     towed.tank = Tank::Towed;
     towed.depthOverLambda0 = 1.0 / 3.0;
     towed.developLengths = 6.0;
     towed.aheadGap = 0.5;
-    towed.windowLengths = 0.0;
+    towed.windowLengths = p.froude < 2.25 ? 3.0 : 2.0;
     p.resolution = o.paperResolution ? std::sqrt(kPaperParticles / transomFluidArea(towed))
                                      : resolvedResolution(o, p.resolution);
     const TransomLayout L = transomLayout(p);
