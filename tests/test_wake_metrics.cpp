@@ -120,6 +120,10 @@ TEST(Transom, DefaultTankIsTheHeldChannelAndTowedKeepsItsOwnSizes) {
     TransomParams shallow;
     shallow.depthOverLambda0 = 0.3;
     EXPECT_EQ(soundSpeedFactorOf(shallow), 10.0) << "shallower than 0.4 lambda0: c0 stays 10 U";
+    TransomParams deepTowed;
+    setTank(deepTowed, Tank::Towed);
+    deepTowed.depthOverLambda0 = 1.6;
+    EXPECT_EQ(soundSpeedFactorOf(deepTowed), 10.0) << "the towed tank keeps c0 = 10 U at any depth";
     EXPECT_EQ(channel.channel->hold.speed, L.U);
     EXPECT_EQ(channel.channel->hold.start, L.rampTime);
     const double bow = L.transomStart + TransomParams{}.bodyLength * L.T;

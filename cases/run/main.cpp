@@ -81,14 +81,15 @@ int main(int argc, char** argv) {
                    "Transom: the body's travel after the ramp before the averaging window opens [lambda0] "
                    "(towed: the developed wake behind the transom is about half of it, and the tank grows "
                    "with it); default 6 towed, 4 in the channel");
-    app.add_option("--depth", o.depth,
-                   "Transom: the water's depth [lambda0]; a deeper one holds less water ahead of the bow "
-                   "(the afflux; towed, the surge) at proportionally more particles; deeper than 0.4 the "
-                   "case's c0 rises as sqrt(depth / 0.4) from 10 U (11.2 U at 0.5), and alpha and the "
-                   "shift fall as 1 / c0, so that the deep water's compression g d / c0^2 stays 2.5% and "
-                   "Re_eff stays; at 1/3 the towed tank is transcritical (U / sqrt(g d) = 0.69) and its "
-                   "surge grows through the run (cases/transom/README.md, \"The tank\"); default 0.5 in "
-                   "the channel, 1/3 towed");
+    app.add_option(
+        "--depth", o.depth,
+        "Transom: the water's depth [lambda0]; a deeper one holds less water ahead of the bow "
+        "(the afflux; towed, the surge) at proportionally more particles; in a channel deeper "
+        "than 0.4 the case's c0 rises as sqrt(depth / 0.4) from 10 U (11.2 U at 0.5), and alpha and the "
+        "shift fall as 1 / c0, so that the deep water's compression g d / c0^2 stays 2.5% and "
+        "Re_eff stays; at 1/3 the towed tank is transcritical (U / sqrt(g d) = 0.69) and its "
+        "surge grows through the run (cases/transom/README.md, \"The tank\"); default 0.5 in "
+        "the channel, 1/3 towed");
     app.add_option(
         "--start-gap", o.startGap,
         "Transom, towed tank: the transom face's distance from the back wall at the start "

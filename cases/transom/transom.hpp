@@ -125,10 +125,11 @@ double farWallEchoTime(const TransomLayout& L, double bodyLength, double ahead);
 // developed wake").
 double windowLengthsOf(const TransomParams& p);
 
-// c0 / U: c0Factor, raised in water deeper than 0.4 lambda0 as sqrt(depth / 0.4 lambda0), so that the
+// c0 / U: c0Factor, raised in a channel deeper than 0.4 lambda0 as sqrt(depth / 0.4 lambda0), so that the
 // deep water's hydrostatic compression g d / c0^2 stays 0.8 pi % (2.5%) at c0Factor 10 against
 // VALIDATION.md's density bound of 3% (g d / c0^2 = 2 pi (d / lambda0) (U / c0)^2): 11.18 at the channel's
-// 0.5 lambda0, 10 at the towed tank's 1/3.
+// default 0.5 lambda0. The towed tank keeps c0Factor at any depth (the low-Froude studies' deep towed
+// tanks, tests/test_transom_suite.cpp, were measured at c0 = 10 U).
 double soundSpeedFactorOf(const TransomParams& p);
 
 // The body outline: x in [transom, transom + L_b], y from the bottom (-T, rising linearly to 0 over

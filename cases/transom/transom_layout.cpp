@@ -33,6 +33,7 @@ double windowLengthsOf(const TransomParams& p) {
 
 double soundSpeedFactorOf(const TransomParams& p) {
     constexpr double kUncompressedDepth = 0.4; // / lambda0: g d / c0^2 = 0.8 pi % at c0 = 10 U
+    if (p.tank != Tank::Channel) return p.c0Factor;
     return p.c0Factor * std::sqrt(std::max(1.0, p.depthOverLambda0 / kUncompressedDepth));
 }
 
