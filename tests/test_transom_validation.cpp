@@ -1,6 +1,6 @@
 // Long validation of the transom stern against physical bounds (VALIDATION.md section 3), at the
 // default T/dx = 3 (label validation_long, not in the suite): Fn_T = 2 and 2.5 run side by side, one
-// thread each (about 6 minutes on 2 cores with session 34's code); Fn_T = 3 (about 11 minutes); and at
+// thread each (about 8 minutes on 2 cores, session 35: 464 s); Fn_T = 3 (about 11 minutes); and at
 // T/dx = 6 the wet transom at Fn_T = 1.0 and the order against 1.5 (about 4 minutes), and the order of
 // 1.5 and 2.5 in the held channel (about 20 minutes).
 #include "transom_validation.hpp"

@@ -55,7 +55,7 @@ struct TransomParams {
     double stationSpacing = 0.5; // station spacing / T
     double sampleInterval = 0.5; // eta sampling interval [T / U]
     double outputInterval = 2.5; // frame interval [T / U]
-    double c0Factor = 10.0;      // c0 / U in water up to 0.4 lambda0 deep [-] (soundSpeedFactorOf)
+    double c0Factor = 10.0; // c0 / U towed, and in a channel up to 0.4 lambda0 deep [-] (soundSpeedFactorOf)
     // alpha and the shifting coefficient are given at c0 = c0Factor U; the case scales both by c0Factor U /
     // c0, so that alpha's viscosity alpha h c0 / 8 (Re_eff) and the shift per unit of time stay.
     double alpha = 0.01;        // artificial viscosity [-] (Re_eff 185 at T/dx = 3; README.md here)

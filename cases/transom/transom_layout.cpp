@@ -32,9 +32,9 @@ double windowLengthsOf(const TransomParams& p) {
 }
 
 double soundSpeedFactorOf(const TransomParams& p) {
-    constexpr double kUncompressedDepth = 0.4; // / lambda0: g d / c0^2 = 0.8 pi % at c0 = 10 U
+    constexpr double kC0FactorDepth = 0.4; // / lambda0: up to it c0Factor 10 keeps g d / c0^2 <= 0.8 pi %
     if (p.tank != Tank::Channel) return p.c0Factor;
-    return p.c0Factor * std::sqrt(std::max(1.0, p.depthOverLambda0 / kUncompressedDepth));
+    return p.c0Factor * std::sqrt(std::max(1.0, p.depthOverLambda0 / kC0FactorDepth));
 }
 
 TransomLayout transomLayout(const TransomParams& p) {
