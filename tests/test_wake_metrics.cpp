@@ -105,8 +105,9 @@ TEST(Transom, ChannelLayoutHoldsTheWakeAheadOfTheDampingZone) {
 // The default tank is the open channel lambda0 / 2 deep (VALIDATION.md's depth) with 4 lambda0 of
 // travel before the window and the stream held at U over the probe's water ahead of the bow; --tank
 // towed gives the towed tank's own depth (lambda0 / 3) and travel (6 lambda0), and --depth and --develop
-// still refine either. Water deeper than 0.4 lambda0 takes c0 up by sqrt(depth / 0.4 lambda0), so that
-// its hydrostatic compression g d / c0^2 stays 0.8 pi % (under VALIDATION.md's density bound of 3%).
+// still refine either. A channel deeper than 0.4 lambda0 takes c0 up by sqrt(depth / 0.4 lambda0), so
+// that its hydrostatic compression g d / c0^2 stays 0.8 pi % (under VALIDATION.md's density bound of 3%);
+// the towed tank keeps c0 = 10 U.
 TEST(Transom, DefaultTankIsTheHeldChannelAndTowedKeepsItsOwnSizes) {
     const CaseSetup channel = makeTransomSetup(TransomParams{}, RunOverrides{}, "transom_fn2.5");
     const TransomLayout L = transomLayout(TransomParams{});

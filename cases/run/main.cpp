@@ -177,7 +177,7 @@ int main(int argc, char** argv) {
     auto* c0f = app.add_option(
         "--c0-factor", o.c0Factor,
         "c0 / the case's reference speed [-]; default 10 (transom: 10 sqrt(depth / 0.4 lambda0) in "
-        "water deeper than 0.4 lambda0, 11.2 at the default 0.5)");
+        "a channel deeper than 0.4 lambda0, 11.2 at the default 0.5)");
     c0->excludes(c0f);
     app.add_option("--cfl", o.cfl, "Courant number of the Monaghan & Kos time step [-]; default 0.2");
     app.add_option(
