@@ -102,7 +102,8 @@ TEST(TransomValidation, WetTransomAndRegimeOrderAtSixParticlesPerDraft) {
 // lambda0 of travel before a window of 1 lambda0; cases/transom/README.md, "The ventilation regime"):
 // Fn_T = 1.5 against 2.5, side by side, one thread each, about 20 minutes (2.5's run). Its runs take the
 // map's options (the map of session 33: dry 68% (halves 50%, 86%) and 100% (100%, 100%); session 27's
-// code: 39% (7%, 71%) and 100%, and the test passed in 43 minutes). Bound: drier at 2.5 beyond the
+// code: 39% (7%, 71%) and 100%, and the test passed in 43 minutes; lambda0 / 2 deep, session 35: 46%
+// (29%, 64%) and 100%, 29 minutes). Bound: drier at 2.5 beyond the
 // window's error (Peltonen et al. 2021: wet at 1.75, critical at 2.66; Vanden-Broeck 1980: steady
 // dry-transom flow only above about 2.2); the model's 1.5 is dry a good part of the time where the LES's
 // is wet, which the same README puts down to the resolution. The bottom stays wetted at both (issue 19,
