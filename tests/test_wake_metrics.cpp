@@ -117,7 +117,9 @@ TEST(Transom, DefaultTankIsTheHeldChannelAndTowedKeepsItsOwnSizes) {
     EXPECT_NEAR(L.windowStart, L.rampTime + 4.0 * L.lambda0 / L.U, 1e-9 * L.windowStart);
     const double c0 = channel.settings.eos.c0;
     EXPECT_NEAR(c0, 10.0 * std::sqrt(1.25) * L.U, 1e-9 * c0);
-    EXPECT_NEAR(L.g * 0.5 * L.lambda0 / (c0 * c0), 0.008 * M_PI, 1e-12); // the compression, as at 0.4
+    // The compression at the channel's depth (snapped to the lattice: within dx / depth, 1.7%) is 0.4
+    // lambda0's at c0 = 10 U, 0.8 pi %.
+    EXPECT_NEAR(L.g * L.depth / (c0 * c0), 0.008 * M_PI, 0.02 * 0.008 * M_PI);
     TransomParams shallow;
     shallow.depthOverLambda0 = 0.3;
     EXPECT_EQ(soundSpeedFactorOf(shallow), 10.0) << "shallower than 0.4 lambda0: c0 stays 10 U";

@@ -135,8 +135,8 @@ int main(int argc, char** argv) {
         ->transform(sph::cases::choiceOf(sph::cases::schemesByName()));
     app.add_option(
         "--alpha", o.alpha,
-        "Artificial viscosity coefficient alpha [-]; default: the case's (transom 0.01 x 10 U / c0, "
-        "0.00894 at its default depth's 11.2 U; dam break 0.02, tank 0.1)");
+        "Artificial viscosity coefficient alpha [-]; default: the case's (transom 0.01 x 10 U / the "
+        "depth's c0, 0.00894 at the default depth's 11.2 U; dam break 0.02, tank 0.1)");
     app.add_option(
         "--wall-repulsion", o.wallRepulsion,
         "Monaghan's repulsive force of wall/body particles on fluid closer than 0.8 dx, strength "

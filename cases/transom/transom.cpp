@@ -194,7 +194,7 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     towed.depthOverLambda0 = 1.0 / 3.0;
     towed.developLengths = 6.0;
     towed.aheadGap = 0.5;
-    towed.windowLengths = p.froude < 2.25 ? 3.0 : 2.0;
+    towed.windowLengths = p.froude < kLongWindowFroude ? 3.0 : 2.0;
     p.resolution = o.paperResolution ? std::sqrt(kPaperParticles / transomFluidArea(towed))
                                      : resolvedResolution(o, p.resolution);
     const TransomLayout L = transomLayout(p);
@@ -205,8 +205,9 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     SolverSettings& s = setup.settings;
     s.dx = L.dx;
     setup.referenceSpeed = L.U;
-    s.eos.c0 = soundSpeedFactorOf(p) * L.U;
-    const double atC0 = p.c0Factor / soundSpeedFactorOf(p); // alpha and shifting are given at c0Factor U
+    const double c0Factor = soundSpeedFactorOf(p);
+    s.eos.c0 = c0Factor * L.U;
+    const double atC0 = p.c0Factor / c0Factor; // alpha and shifting are given at p.c0Factor U
     // The paper leaves alpha free; its scheme here keeps the common 0.02 for waves (VALIDATION.md
     // section 4), the default here until 2026-12-17.
     s.alpha = o.scheme == Scheme::Paper ? 0.02 : p.alpha * atC0;

@@ -125,6 +125,10 @@ double farWallEchoTime(const TransomLayout& L, double bodyLength, double ahead);
 // developed wake").
 double windowLengthsOf(const TransomParams& p);
 
+// The draft Froude number from which the breaking crest's slow cycle asks for the longer window (and
+// below which the paper's reference tank had 3 lambda0 of window, 2 from it).
+constexpr double kLongWindowFroude = 2.25;
+
 // c0 / U: c0Factor, raised in a channel deeper than 0.4 lambda0 as sqrt(depth / 0.4 lambda0), so that the
 // deep water's hydrostatic compression g d / c0^2 stays 0.8 pi % (2.5%) at c0Factor 10 against
 // VALIDATION.md's density bound of 3% (g d / c0^2 = 2 pi (d / lambda0) (U / c0)^2): 11.18 at the channel's

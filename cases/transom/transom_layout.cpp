@@ -28,7 +28,7 @@ double TransomLayout::bodySpeed(double t) const {
 
 double windowLengthsOf(const TransomParams& p) {
     if (p.windowLengths > 0.0) return p.windowLengths;
-    return p.froude < 2.25 ? 3.0 : 4.0;
+    return p.froude < kLongWindowFroude ? 3.0 : 4.0;
 }
 
 double soundSpeedFactorOf(const TransomParams& p) {
