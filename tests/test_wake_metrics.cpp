@@ -102,7 +102,8 @@ TEST(Transom, ChannelLayoutHoldsTheWakeAheadOfTheDampingZone) {
     }
 }
 
-// The default tank is the open channel lambda0 / 2 deep (VALIDATION.md's depth) with 4 lambda0 of
+// The default tank is the open channel 0.625 lambda0 deep (deeper than VALIDATION.md's lambda0 / 2, where
+// Fn_T 2.5's afflux made the body meet 2.35) with 4 lambda0 of
 // travel before the window and the stream held at U over the probe's water ahead of the bow; --tank
 // towed gives the towed tank's own depth (lambda0 / 3) and travel (6 lambda0), and --depth and --develop
 // still refine either. A channel deeper than 0.4 lambda0 takes c0 up by sqrt(depth / 0.4 lambda0), so
@@ -113,10 +114,10 @@ TEST(Transom, DefaultTankIsTheHeldChannelAndTowedKeepsItsOwnSizes) {
     const TransomLayout L = transomLayout(TransomParams{});
     ASSERT_TRUE(channel.channel.has_value());
     EXPECT_TRUE(L.channel);
-    EXPECT_NEAR(L.depth, 0.5 * L.lambda0, L.dx);
+    EXPECT_NEAR(L.depth, 0.625 * L.lambda0, L.dx);
     EXPECT_NEAR(L.windowStart, L.rampTime + 4.0 * L.lambda0 / L.U, 1e-9 * L.windowStart);
     const double c0 = channel.settings.eos.c0;
-    EXPECT_NEAR(c0, 10.0 * std::sqrt(1.25) * L.U, 1e-9 * c0);
+    EXPECT_NEAR(c0, 12.5 * L.U, 1e-9 * c0);
     // The compression at the channel's depth (snapped to the lattice: within dx / depth, 1.7%) is 0.4
     // lambda0's at c0 = 10 U, 0.8 pi %.
     EXPECT_NEAR(L.g * L.depth / (c0 * c0), 0.008 * M_PI, 0.02 * 0.008 * M_PI);
@@ -257,7 +258,8 @@ TEST(Transom, WallsAndShiftingAtEveryResolution) {
         EXPECT_FALSE(s->settings.boundaryDensityFloor);
         EXPECT_EQ(s->settings.wallSuctionTop, 0.0);              // suction only below the still level
         EXPECT_DOUBLE_EQ(s->settings.wallRepulsion, 9.81 * 2.0); // g T, T = 2 m
-        const double atC0 = 10.0 * s->referenceSpeed / s->settings.eos.c0; // 1 towed, 1 / sqrt(1.25) deep
+        // 10 U / c0: 1 towed, 0.8 in the channel 0.625 lambda0 deep
+        const double atC0 = 10.0 * s->referenceSpeed / s->settings.eos.c0;
         EXPECT_DOUBLE_EQ(s->settings.shifting, 0.08 * atC0);
         EXPECT_DOUBLE_EQ(s->settings.shiftingMaxPressure, 1000.0 * 9.81 * 2.0); // rho0 g T
         EXPECT_EQ(s->settings.boundaryViscosity, 0.0);

@@ -85,10 +85,10 @@ int main(int argc, char** argv) {
         "--depth", o.depth,
         "Transom: the water's depth [lambda0]; a deeper one holds less water ahead of the bow "
         "(the afflux; towed, the surge) at proportionally more particles; in a channel deeper "
-        "than 0.4 the case's c0 rises as sqrt(depth / 0.4) from 10 U (11.2 U at 0.5), and alpha and the "
+        "than 0.4 the case's c0 rises as sqrt(depth / 0.4) from 10 U (12.5 U at 0.625), and alpha and the "
         "shift fall as 1 / c0, so that the deep water's compression g d / c0^2 stays 2.5% and "
         "Re_eff stays; at 1/3 the towed tank is transcritical (U / sqrt(g d) = 0.69) and its "
-        "surge grows through the run (cases/transom/README.md, \"The tank\"); default 0.5 in "
+        "surge grows through the run (cases/transom/README.md, \"The tank\"); default 0.625 in "
         "the channel, 1/3 towed");
     app.add_option(
         "--start-gap", o.startGap,
@@ -136,7 +136,7 @@ int main(int argc, char** argv) {
     app.add_option(
         "--alpha", o.alpha,
         "Artificial viscosity coefficient alpha [-]; default: the case's (transom 0.01 x 10 U / the "
-        "depth's c0, 0.00894 at the default depth's 11.2 U; dam break 0.02, tank 0.1)");
+        "depth's c0, 0.008 at the default depth's 12.5 U; dam break 0.02, tank 0.1)");
     app.add_option(
         "--wall-repulsion", o.wallRepulsion,
         "Monaghan's repulsive force of wall/body particles on fluid closer than 0.8 dx, strength "
@@ -177,7 +177,7 @@ int main(int argc, char** argv) {
     auto* c0f = app.add_option(
         "--c0-factor", o.c0Factor,
         "c0 / the case's reference speed [-]; default 10 (transom: 10 sqrt(depth / 0.4 lambda0) in "
-        "a channel deeper than 0.4 lambda0, 11.2 at the default 0.5)");
+        "a channel deeper than 0.4 lambda0, 12.5 at the default 0.625)");
     c0->excludes(c0f);
     app.add_option("--cfl", o.cfl, "Courant number of the Monaghan & Kos time step [-]; default 0.2");
     app.add_option(

@@ -25,7 +25,7 @@ constexpr BowShape kRampBow = bowShapeOf(Bow::Ramp); // the default bow's length
 struct TankSizes {
     double depthOverLambda0, developLengths;
 };
-constexpr TankSizes kChannelSizes{0.5, 4.0};
+constexpr TankSizes kChannelSizes{0.625, 4.0};
 constexpr TankSizes kTowedSizes{1.0 / 3.0, 6.0};
 
 // Lengths in units of the draft T, times in units of T / U, unless stated.
@@ -38,11 +38,12 @@ struct TransomParams {
     double bowLength = kRampBow.bowLength; // length of the sloped bow / T: the bottom rises from -T to bowTop
     double bowTop = kRampBow.bowTop; // where the sloped bow meets the vertical stem, above still water / T
     double freeboard = 4.0;          // body top above still water / T (run-up U^2/2g 3.1 T, Fn 2.5)
-    // Water depth / lambda0 (the tank's default: setTank): the channel's 0.5, VALIDATION.md's (U / sqrt(g
-    // d) = 0.56; the body's drag holds the water ahead of it D / (2 rho g d (1 - U / sqrt(g d))) above the
-    // still level, as in a tank without ends: at 0.4, the default until 2026-12-24, Fn_T 2's 0.12-0.14 T
-    // made the body meet Fn_T 1.87; cases/transom/README.md, "The tank's depth"), the towed tank's 1/3
-    // (transcritical, U / sqrt(g d) = 0.69: its surge grows; cases/transom/README.md, "The tank").
+    // Water depth / lambda0 (the tank's default: setTank): the channel's 0.625 (U / sqrt(g d) = 0.50; the
+    // body's drag holds the water ahead of it above the still level, about as 1 / d: at 0.4, the default
+    // until 2026-12-24, Fn_T 2's 0.12-0.14 T made the body meet Fn_T 1.87, at VALIDATION.md's 0.5 Fn_T
+    // 2.5's 0.135 T made it meet 2.35, at 0.625 0.095 T, 2.39; cases/transom/README.md, "The tank's
+    // depth"), the towed tank's 1/3 (transcritical, U / sqrt(g d) = 0.69: its surge grows;
+    // cases/transom/README.md, "The tank").
     double depthOverLambda0 = kChannelSizes.depthOverLambda0;
     double rampTime = 5.0;  // speed ramp (1 - cos) / 2 over this time [T / U]
     double startGap = 0.25; // initial transom distance from the back wall / lambda0
@@ -131,8 +132,8 @@ constexpr double kLongWindowFroude = 2.25;
 
 // c0 / U: c0Factor, raised in a channel deeper than 0.4 lambda0 as sqrt(depth / 0.4 lambda0), so that the
 // deep water's hydrostatic compression g d / c0^2 stays 0.8 pi % (2.5%) at c0Factor 10 against
-// VALIDATION.md's density bound of 3% (g d / c0^2 = 2 pi (d / lambda0) (U / c0)^2): 11.18 at the channel's
-// default 0.5 lambda0. The towed tank keeps c0Factor at any depth (the low-Froude studies' deep towed
+// VALIDATION.md's density bound of 3% (g d / c0^2 = 2 pi (d / lambda0) (U / c0)^2): 12.5 at the channel's
+// default 0.625 lambda0. The towed tank keeps c0Factor at any depth (the low-Froude studies' deep towed
 // tanks, tests/test_transom_suite.cpp, were measured at c0 = 10 U).
 double soundSpeedFactorOf(const TransomParams& p);
 
