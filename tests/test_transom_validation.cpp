@@ -32,10 +32,13 @@ std::pair<TransomRun, TransomRun> sideBySide(First first, Second second) {
 
 // The bounds of tests/transom_validation.hpp at both Froude numbers, the transom drier at Fn_T = 2.5
 // than at 2, and the Froude number the body meets. Its runs are the default runs of README.md (bitwise:
-// the same particles at any thread count). In the channel lambda0 / 2 deep (session 35) they pass the
-// bottom's check, every bound (lambda/lambda0 0.915 and 0.879), the order (dry 86.7% at Fn_T 2 against
-// 90.4% at 2.5) and Fn_T 2's Froude number over T + level (1.92, the level ahead 0.088 T), and fail Fn_T
-// 2.5's (2.35, the level 0.135 T). In the channel 0.4 lambda0 deep (session 34) both failed (1.87, 2.27).
+// the same particles at any thread count). In the channel 0.625 lambda0 deep (the default since session
+// 36) they pass the bottom's check, every bound (lambda/lambda0 0.915 and 0.917) and both Froude numbers
+// over T + level (1.94 and 2.39, the level ahead 0.060 and 0.095 T), and fail the order (dry 96.7% at
+// Fn_T 2 against 93.3% at 2.5: at T/dx 3 the face holds no water of its own and realisations move it by
+// 87-97% at both, README.md). lambda0 / 2 deep (session 35) the order held (86.7% against 90.4%) and Fn_T
+// 2.5's Froude number failed (2.35, the level 0.135 T); 0.4 lambda0 deep (session 34) both Froude numbers
+// failed (1.87, 2.27).
 TEST(TransomValidation, Froude2And25AgainstPhysicalBounds) {
     const auto [fn2, fn25] = sideBySide([] { return sph::test::runTransom(2.0, kResolution); },
                                         [] { return sph::test::runTransom(2.5, kResolution); });
