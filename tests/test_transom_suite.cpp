@@ -1,22 +1,22 @@
 // The transom stern against physical bounds (VALIDATION.md section 3) at the resolution the suite
-// affords, T/dx = 2, in the default layout (the open channel lambda0 / 2 deep, the stream held so that the
+// affords, T/dx = 2, in the default layout (the open channel 0.625 lambda0 deep, the stream held so that the
 // water ahead of the bow passes the body at U, 4 lambda0 of travel, the default windows): Fn_T = 2 and
 // then 2.5 on one thread, about 3 minutes; and a wet transom against a dry one at T/dx = 4.5. The same
 // checks at the default T/dx = 3 are the long validation (tests/test_transom_validation.cpp).
 #include "transom_validation.hpp"
 
 // The bounds of tests/transom_validation.hpp at both Froude numbers. The Froude number the body meets is
-// in the runs' summary (in the held channel lambda0 / 2 deep the water ahead passes at U, 0.058 and 0.156
-// T above the still level: 1.95 and 2.33 by the probe's (U - u) / sqrt(g (T + level)), session 35; 0.4
-// lambda0 deep 1.90 and 2.30; in the towed tank of before 1.86 and 2.28, its surge); the long validation
-// checks it. The transom's order (drier at Fn_T = 2.5 than at 2) is not checked here: at T/dx = 2 the
-// face holds no water of its own at either (dry 91.3% and 90.8% lambda0 / 2 deep, session 35; 96.7% and
-// 93.9% 0.4 lambda0 deep, session 34; towed 91.4% and 93.6% with the ramp bow, 90.1% and 87.3% with the
-// stem), so T/dx = 2 cannot tell them apart;
-// the first crest with the ramp: a1/T 0.79-0.85 at Fn_T = 2 over three realisations (c0 x 1, 1 +- 1e-7),
-// where the stem's 0.35-0.53 fell below the bound in four of five (tests/README.md);
-// the regime's order is checked at T/dx = 4.5 below, and 2.5 against 2 in the long validation (94.3%
-// against 90.1% with the stem bow; not yet run with the ramp).
+// in the runs' summary (each default's figures in tests/README.md; lambda0 / 2 deep, session 35, the water
+// ahead passed at U, 0.058 and 0.156 T above the still level: 1.95 and 2.33 by the probe's (U - u) /
+// sqrt(g (T + level)); 0.4 lambda0 deep 1.90 and 2.30; in the towed tank of before 1.86 and 2.28, its
+// surge); the long validation checks it. The transom's order (drier at Fn_T = 2.5 than at 2) is not
+// checked here: at T/dx = 2 the face holds no water of its own at either (dry 91.3% and 90.8% lambda0 / 2
+// deep, session 35; 96.7% and 93.9% 0.4 lambda0 deep, session 34; towed 91.4% and 93.6% with the ramp
+// bow, 90.1% and 87.3% with the stem), so T/dx = 2 cannot tell them apart; the first crest with the ramp:
+// a1/T 0.79-0.85 at Fn_T = 2 over three realisations (c0 x 1, 1 +- 1e-7), where the stem's 0.35-0.53 fell
+// below the bound in four of five (tests/README.md); the regime's order is checked at T/dx = 4.5 below,
+// and 2.5 against 2 in the long validation (94.3% against 90.1% with the stem bow; not yet run with the
+// ramp).
 TEST(Validation, TransomAtTwoParticlesPerDraft) {
     const sph::test::TransomRun fn2 = sph::test::runTransom(2.0, 2.0);
     const sph::test::TransomRun fn25 = sph::test::runTransom(2.5, 2.0);
