@@ -44,6 +44,8 @@ void checkCaseOptions(const CaseInfo& info, const RunOverrides& o) {
     if (o.bow && !info.takesWindow) throw std::invalid_argument("case '" + info.name + "' takes no --bow");
     if (o.holdStream && !info.takesWindow)
         throw std::invalid_argument("case '" + info.name + "' takes no --hold-stream");
+    if (o.floorSlides && !info.takesWindow)
+        throw std::invalid_argument("case '" + info.name + "' takes no --floor");
     if (o.paperResolution && !info.hasPaperResolution)
         throw std::invalid_argument("case '" + info.name + "' has no paper resolution");
 }
@@ -75,6 +77,10 @@ std::string toString(Bow b) {
 
 std::map<std::string, Bow> bowsByName() {
     return {{toString(Bow::Stem), Bow::Stem}, {toString(Bow::Ramp), Bow::Ramp}};
+}
+
+std::map<std::string, bool> floorsByName() {
+    return {{"slides", true}, {"grips", false}};
 }
 
 void applyCommonOverrides(const RunOverrides& o, CaseSetup& setup) {

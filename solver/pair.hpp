@@ -30,6 +30,7 @@ enum PairField : unsigned {
     kPressure = 16u,          // P
     kBulk = 32u,              // the bulk flag (tension control)
     kDensityDifference = 64u, // rho_a - rho_b, formed in double
+    kSlip = 128u,             // the sliding wall's tangent
 };
 
 // The terms' constants in the pair loop's precision T.
@@ -64,6 +65,8 @@ template <class T> struct PairContext {
     T pA, pB;          // pressures [Pa]
     T bulkA, bulkB;    // 1 for fluid away from its free surface
     T rhoAB;           // rho_a - rho_b [kg/m^3], formed in double
+    T txA, tyA;        // a sliding wall particle's tangent (ParticleSet::slip), else 0
+    T txB, tyB;
 };
 
 // Rates of particle a, summed over its neighbours b, in precision T.

@@ -38,6 +38,7 @@ template <class T> struct PairSources {
     const Real* pOverRho2;
     const Real* p;
     const Real* bulk;
+    const WallTangent* slip;  // read on its own beside the records (kSlip); null when no particle slides
     const PairRecord<T>* rec; // with kPackedRecords
     Real h, eta2;
     Real support2; // (2h)^2: a pair beyond it adds exactly zero
@@ -64,6 +65,7 @@ template <class T> struct PairSources {
                 ps.pOverRho2.data(),
                 ps.p.data(),
                 ps.bulk.data(),
+                ps.slip.empty() ? nullptr : ps.slip.data(),
                 kPackedRecords<T> ? records.data() : nullptr,
                 prm.h,
                 prm.eta2,
@@ -77,14 +79,18 @@ template <class T> struct PairSources {
     }
 };
 
-// Particle a's side of its pairs: position, velocity and density in double, its record in T.
+// Particle a's side of its pairs: position, velocity and density in double, its record and its sliding
+// wall's tangent in T.
 template <class T> struct Destination {
     int a;
     Real rx, ry, vx, vy, rho;
     PairRecord<T> own;
+    T tx, ty;
 
     static Destination of(const PairSources<T>& s, int a) {
-        return {a, s.r[2 * a], s.r[2 * a + 1], s.v[2 * a], s.v[2 * a + 1], s.rho[a], s.recordOf(a)};
+        const WallTangent t = s.slip ? s.slip[a] : WallTangent{};
+        return {a,        s.r[2 * a],    s.r[2 * a + 1], s.v[2 * a], s.v[2 * a + 1],
+                s.rho[a], s.recordOf(a), T(t.x),         T(t.y)};
     }
 };
 
@@ -95,6 +101,7 @@ template <class T, unsigned reads> struct BlockLanes {
     T rx[kLanes], ry[kLanes], vx[kLanes], vy[kLanes], pad[kLanes], rhoAB[kLanes];
     PairRecord<T> R[kLanes];
     T rho_[kLanes], m_[kLanes], c_[kLanes], wall_[kLanes], pr_[kLanes], p_[kLanes], bulk_[kLanes];
+    T tx[kLanes], ty[kLanes]; // the sliding wall's tangent, outside the records (read by few passes)
 
     // Lanes j < n take b = idx[j]; the others take a itself, `outside2` added to its r^2, so that they add
     // exactly zero.
@@ -107,6 +114,11 @@ template <class T, unsigned reads> struct BlockLanes {
             vy[j] = T(d.vy - s.v[2 * b + 1]);
             pad[j] = T(j < n ? 0.0 : outside2);
             if constexpr ((reads & kDensityDifference) != 0) rhoAB[j] = T(d.rho - s.rho[b]);
+            if constexpr ((reads & kSlip) != 0) {
+                const WallTangent t = s.slip ? s.slip[b] : WallTangent{};
+                tx[j] = T(t.x);
+                ty[j] = T(t.y);
+            }
             if constexpr (kPackedRecords<T>) {
                 R[j] = s.rec[b];
             } else {
@@ -178,6 +190,10 @@ template <class T, unsigned reads, class Kernel>
     q.bulkA = (reads & kBulk) != 0 ? d.own.bulk : T(0);
     q.bulkB = (reads & kBulk) != 0 ? L.bulk(j) : T(0);
     q.rhoAB = (reads & kDensityDifference) != 0 ? L.rhoAB[j] : T(0);
+    q.txA = (reads & kSlip) != 0 ? d.tx : T(0);
+    q.tyA = (reads & kSlip) != 0 ? d.ty : T(0);
+    q.txB = (reads & kSlip) != 0 ? L.tx[j] : T(0);
+    q.tyB = (reads & kSlip) != 0 ? L.ty[j] : T(0);
     return q;
 }
 

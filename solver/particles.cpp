@@ -20,6 +20,12 @@ void ParticleSet::add(const Vec& position, const Vec& velocity, Real density, Re
     id[n] = n;
 }
 
+bool ParticleSet::anyWallSlides() const {
+    for (int i = 0; i < static_cast<int>(slip.size()); ++i)
+        if (isWallOrBody(i) && (slip[i].x != 0.0f || slip[i].y != 0.0f)) return true;
+    return false;
+}
+
 void ParticleSet::reorder(const std::vector<int>& perm, bool carryStepStart) {
     const int n = static_cast<int>(perm.size());
     forEachField(*this, [&](std::string_view, FieldRole role, auto& field) {

@@ -16,6 +16,13 @@ enum class FieldRole {
     Scratch,   // rates and derived terms, recomputed after every reorder
     History,   // the state of the step before (the Verlet integrator's): while in use (not empty), sized,
                // carried through every reorder and kept in a checkpoint like the state; empty otherwise
+    Property,  // a property that only some cases give (the sliding walls' tangents): like History, empty
+               // until a case sets it, then sized, carried and kept in a checkpoint like the state
+};
+
+// A sliding wall particle's unit tangent (either sense), in float: 8 bytes a particle, only where in use.
+struct WallTangent {
+    float x = 0.0f, y = 0.0f;
 };
 
 struct ParticleSet {
@@ -33,6 +40,10 @@ struct ParticleSet {
     // The state at the step before, for the Verlet integrator (empty when it is not in use).
     std::vector<Vec> vPrevious;
     std::vector<Real> rhoPrevious;
+    // A property some cases give: for a wall or body particle that slides, its wall's tangent, along which
+    // it exerts no force on fluid (solver/wall_slip.hpp); zero for fluid and walls that grip; empty when no
+    // particle slides.
+    std::vector<WallTangent> slip;
     // Derived from the equation of state after every update.
     std::vector<Real> p;         // pressure [Pa]
     std::vector<Real> c;         // sound speed [m/s]
@@ -48,7 +59,7 @@ struct ParticleSet {
     std::vector<Real> divR;   // divergence of position -sum_b V_b r_ab . grad_a W_ab [-], for shifting
 
     // Calls f(name, role, vector) for every field: the single list that resize and reorder walk (a
-    // History or StepStart field only while it is in use: inUse).
+    // History, StepStart or Property field only while it is in use: inUse).
     template <class Self, class F> static void forEachField(Self& s, F&& f) {
         f("position", FieldRole::State, s.r);
         f("velocity", FieldRole::State, s.v);
@@ -61,6 +72,7 @@ struct ParticleSet {
         f("density_start", FieldRole::StepStart, s.rhoStart);
         f("velocity_previous", FieldRole::History, s.vPrevious);
         f("density_previous", FieldRole::History, s.rhoPrevious);
+        f("slip_tangent", FieldRole::Property, s.slip);
         f("pressure", FieldRole::Scratch, s.p);
         f("sound_speed", FieldRole::Scratch, s.c);
         f("p_over_rho2", FieldRole::Scratch, s.pOverRho2);
@@ -75,9 +87,10 @@ struct ParticleSet {
     }
 
     int size() const { return static_cast<int>(r.size()); }
-    // Whether a field of this role is kept: every field but a History or StepStart field that is empty.
+    // Whether a field of this role is kept: every field but a History, StepStart or Property field that is
+    // empty.
     template <class Field> static bool inUse(FieldRole role, const Field& field) {
-        return (role != FieldRole::History && role != FieldRole::StepStart) || !field.empty();
+        return role == FieldRole::State || role == FieldRole::Scratch || !field.empty();
     }
     void resize(int n);
     // Appends one particle with the given state; the other fields are zero.
@@ -94,6 +107,8 @@ struct ParticleSet {
     }
     // A wall or a (moving) body: what the wall terms and the wall pressure treat as boundary.
     bool isWallOrBody(int i) const { return type[i] == ParticleType::Wall || type[i] == ParticleType::Body; }
+    // Whether some wall or body particle slides (a nonzero slip tangent).
+    bool anyWallSlides() const;
 };
 
 } // namespace sph

@@ -16,13 +16,17 @@ extern template RatesFunction ratesFor<NoViscosity, false>(const FluidOptions&, 
 
 using namespace scheme;
 
-RatesFunction selectRatesFunction(const SolverSettings& s) {
+RatesFunction selectRatesFunction(const SolverSettings& s, bool wallsSlide) {
     const XsphMode xsph = s.eps == 0.0         ? XsphMode::Off
                           : s.xsphAgainstWalls ? XsphMode::WithWalls
                                                : XsphMode::FluidOnly;
-    const FluidOptions fluid{
-        xsph,       s.wallRepulsion != 0.0, s.shifting != 0.0, s.densityDiffusion != 0.0, s.tensionControl,
-        s.pairLoop, s.pairPrecision};
+    const FluidOptions fluid{xsph,
+                             s.wallRepulsion != 0.0 || wallsSlide,
+                             s.shifting != 0.0,
+                             s.densityDiffusion != 0.0,
+                             s.tensionControl,
+                             s.pairLoop,
+                             s.pairPrecision};
     const bool dynamic = hasContinuity(s.boundary);
     const WallCoupling coupling =
         dynamic ? (s.boundaryDensityFloor ? WallCoupling::DynamicFloored : WallCoupling::Dynamic)

@@ -34,7 +34,9 @@ using RatesFunction = void (*)(ParticleSet&, const NeighborSearch&, const CubicS
 // their pressure). With the dynamic boundary's density floor (a wall never pulls) the fluid's pair
 // pressure term against a wall or body particle is kept >= 0 as well.
 // settings.pairLoop picks the symmetric pass (each pair once) or the gather pass, settings.pairPrecision
-// the symmetric pass's precision (the gather pass is in double).
-RatesFunction selectRatesFunction(const SolverSettings& s);
+// the symmetric pass's precision (the gather pass is in double). The walls' contact terms (Monaghan's
+// repulsion, then the sliding walls' slip) come with a repulsion or with wallsSlide (some wall particles
+// slide: ParticleSet::anyWallSlides).
+RatesFunction selectRatesFunction(const SolverSettings& s, bool wallsSlide = false);
 
 } // namespace sph

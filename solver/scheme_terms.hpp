@@ -13,6 +13,7 @@
 #include "solver/scheme.hpp"
 #include "solver/signal_speed.hpp"
 #include "solver/wall_repulsion.hpp"
+#include "solver/wall_slip.hpp"
 #include "solver/xsph.hpp"
 
 #include <type_traits>
@@ -39,7 +40,8 @@ enum class XsphMode { Off, WithWalls, FluidOnly };
 // The fluid's optional terms, each left out of the pass when off.
 struct FluidOptions {
     XsphMode xsph;
-    bool repulsion;
+    bool wallContact; // Monaghan's wall repulsion and the sliding walls, one choice: the repulsion at D = 0
+                      // and the slip of walls with no tangent add exactly nothing
     bool shifting;
     bool diffusion;
     bool tensionControl;
@@ -69,7 +71,8 @@ void symmetricDouble(ParticleSet& ps, const NeighborSearch& nbrs, const CubicSpl
 
 // Boundary particles: continuity with the dynamic boundary; nothing with the extrapolated wall pressure,
 // whose pass sets their pressure before the rates. Fluid particles: continuity, momentum, XSPH if on,
-// the signal speed, the wall repulsion if on, the shifting sums if on, and the density diffusion if on.
+// the signal speed, the wall repulsion if on, the shifting sums if on, the density diffusion if on, and
+// last, with the repulsion, the sliding walls' slip (which acts on the sum of the terms before it).
 template <class Viscosity, bool tensionControl, XsphMode xsph, bool withRepulsion, bool withShifting,
           bool withDiffusion, WallCoupling coupling>
 RatesFunction ratesFor(PairLoop pairLoop, PairPrecision precision) {
@@ -84,9 +87,11 @@ RatesFunction ratesFor(PairLoop pairLoop, PairPrecision precision) {
         std::conditional_t<withRepulsion, typename Base::template With<WallRepulsion>, Base>;
     using WithShifting =
         std::conditional_t<withShifting, typename WithRepulsion::template With<ShiftingSums>, WithRepulsion>;
-    using FluidTerms =
+    using WithDiffusion =
         std::conditional_t<withDiffusion, typename WithShifting::template With<DensityDiffusion>,
                            WithShifting>;
+    using FluidTerms =
+        std::conditional_t<withRepulsion, typename WithDiffusion::template With<WallSlip>, WithDiffusion>;
     if (pairLoop == PairLoop::Gather) return &gather<FluidTerms, BoundaryTerms>;
     return precision == PairPrecision::Single ? &symmetricSingle<FluidTerms, BoundaryTerms>
                                               : &symmetricDouble<FluidTerms, BoundaryTerms>;
@@ -128,8 +133,8 @@ RatesFunction ratesFor(const FluidOptions& f, WallCoupling coupling) {
 
 template <class Viscosity, bool tc, XsphMode xsph>
 RatesFunction ratesFor(const FluidOptions& f, WallCoupling coupling) {
-    return f.repulsion ? ratesFor<Viscosity, tc, xsph, true>(f, coupling)
-                       : ratesFor<Viscosity, tc, xsph, false>(f, coupling);
+    return f.wallContact ? ratesFor<Viscosity, tc, xsph, true>(f, coupling)
+                         : ratesFor<Viscosity, tc, xsph, false>(f, coupling);
 }
 
 template <class Viscosity, bool tc> RatesFunction ratesFor(const FluidOptions& f, WallCoupling coupling) {

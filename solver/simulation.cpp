@@ -28,8 +28,9 @@ Simulation::Simulation(ParticleSet particles, const SolverSettings& settings,
                        std::optional<PrescribedMotion> motion, SimulationClock clock,
                        std::optional<OpenChannel> channel)
     : ps_(std::move(particles)), settings_(settings), motion_(std::move(motion)),
-      channel_(std::move(channel)), kernel_(settings.h()), rates_(selectRatesFunction(settings)),
-      skin_(kSkinOverH * settings.h()), time_(clock.time), dt_(clock.dt), steps_(clock.steps) {
+      channel_(std::move(channel)), kernel_(settings.h()),
+      rates_(selectRatesFunction(settings, ps_.anyWallSlides())), skin_(kSkinOverH * settings.h()),
+      time_(clock.time), dt_(clock.dt), steps_(clock.steps) {
     params_.h = settings.h();
     params_.eta2 = 0.01 * params_.h * params_.h;
     params_.alpha = settings.alpha;

@@ -37,22 +37,33 @@ TEST(ParticleSet, ReorderPreservesIdFieldPairs) {
     }
 }
 
-// Every field is sized to the particle count but a history or step-start copy, which waits for its first
-// use (Verlet keeps no step start of v and rho: 24 bytes per particle).
+// Every field is sized to the particle count but a history or step-start copy or a property, which waits
+// for its first use (Verlet keeps no step start of v and rho: 24 bytes per particle; a case without
+// sliding walls no tangents: 8).
 TEST(ParticleSet, EveryFieldHasTheParticleCount) {
     ParticleSet ps;
     ps.resize(17);
-    int fields = 0, history = 0, stepStart = 0;
+    int fields = 0, history = 0, stepStart = 0, properties = 0;
     ParticleSet::forEachField(ps, [&](std::string_view name, FieldRole role, const auto& f) {
-        const bool unused = role == FieldRole::History || role == FieldRole::StepStart;
-        EXPECT_EQ(f.size(), unused ? 0u : 17u) << name << " (a history or step start: empty until used)";
+        const bool unused =
+            role == FieldRole::History || role == FieldRole::StepStart || role == FieldRole::Property;
+        EXPECT_EQ(f.size(), unused ? 0u : 17u) << name << " (empty until used)";
         ++fields;
         history += role == FieldRole::History;
         stepStart += role == FieldRole::StepStart;
+        properties += role == FieldRole::Property;
     });
-    EXPECT_EQ(fields, 22);
+    EXPECT_EQ(fields, 23);
     EXPECT_EQ(history, 2);
     EXPECT_EQ(stepStart, 3);
+    EXPECT_EQ(properties, 1);
+    ps.slip.resize(17); // in use: carried through a reorder with its particle
+    ps.slip[3] = {1.0f, 0.0f};
+    std::vector<int> perm(17);
+    for (int k = 0; k < 17; ++k) perm[k] = 16 - k;
+    ps.reorder(perm, false);
+    EXPECT_EQ(ps.slip[13].x, 1.0f);
+    EXPECT_EQ(ps.slip[3].x, 0.0f);
     ps.rStart.assign(17, Vec::Zero()); // in use: sized with the rest from now on
     ps.resize(20);
     EXPECT_EQ(ps.rStart.size(), 20u);

@@ -238,6 +238,31 @@ TEST(Rates, WallRepulsionPushesFluidOffCloseWallParticlesOnly) {
     EXPECT_EQ(accelerationOfFluid(ParticleType::Wall, r, 0.0), Vec::Zero());
 }
 
+// The repulsion's reaction on the wall particle (what the body's drag sums): equal and opposite to the
+// force on the fluid particle, m_wall dv_wall/dt = -m_fluid dv_fluid/dt, also where the two masses differ
+// (the transom's particles take rho(y) dx^2), with the wall particle first or second in the pair.
+TEST(Rates, WallRepulsionReactsOnTheWallParticle) {
+    const Real dx = 0.01, r = 0.5 * dx, mFluid = 1000.0 * dx * dx, mWall = 1030.0 * dx * dx;
+    for (const bool wallFirst : {false, true}) {
+        ParticleSet ps;
+        const Vec fluidAt(0.0, 0.0), wallAt(0.6 * r, -0.8 * r);
+        if (wallFirst) ps.add(wallAt, Vec::Zero(), 1000.0, mWall, ParticleType::Body);
+        ps.add(fluidAt, Vec::Zero(), 1000.0, mFluid, ParticleType::Fluid);
+        if (!wallFirst) ps.add(wallAt, Vec::Zero(), 1000.0, mWall, ParticleType::Body);
+        SolverSettings s = freeSettings(dx);
+        s.wallRepulsion = 10.0;
+        Simulation sim(ps, s);
+        sim.evaluateRates(0.0);
+        const ParticleSet& out = sim.particles();
+        const int fluid = wallFirst ? 1 : 0, wall = 1 - fluid;
+        const Vec onFluid = mFluid * out.dvdt[indexOfId(out, fluid)];
+        const Vec onWall = mWall * out.dvdt[indexOfId(out, wall)];
+        ASSERT_GT(onFluid.norm(), 0.0);
+        EXPECT_NEAR((onWall + onFluid).norm(), 0.0, 1e-6 * onFluid.norm()); // float pair arithmetic
+        EXPECT_NEAR(onFluid.x() * 0.8 + onFluid.y() * 0.6, 0.0, 1e-6 * onFluid.norm()); // along r_ab
+    }
+}
+
 TEST(Rates, BoundaryViscosityScalesTheViscosityAgainstWallsOnly) {
     const Real dx = 0.01;
     auto decelerationOfFluid = [&](ParticleType other, Real factor) {

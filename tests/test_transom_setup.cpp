@@ -276,6 +276,43 @@ TEST(Transom, PaperSchemeAndItsRefinements) {
     EXPECT_EQ(refined.settings.integrator, Integrator::Verlet);
 }
 
+// The channel's floor (the belt, type Body) slides by default: each of its particles has the tangent along
+// the stream, and no other particle has one; --floor grips and --scheme paper (the paper's plain particle
+// walls) leave every particle gripping; --floor is refused for the towed tank, whose floor is a wall.
+TEST(Transom, ChannelFloorSlidesUnlessAskedToGrip) {
+    TransomParams p;
+    p.resolution = 2.0;
+    auto slidingCount = [&](const RunOverrides& o) {
+        const CaseSetup setup = makeTransomSetup(p, o, "transom_fn2.5");
+        const ParticleSet& ps = setup.particles;
+        int sliding = 0, belt = 0;
+        EXPECT_TRUE(ps.slip.empty() || static_cast<int>(ps.slip.size()) == ps.size());
+        for (int a = 0; a < ps.size(); ++a) {
+            belt += ps.type[a] == ParticleType::Body;
+            if (ps.slip.empty() || (ps.slip[a].x == 0.0f && ps.slip[a].y == 0.0f)) continue;
+            EXPECT_EQ(ps.type[a], ParticleType::Body) << "only the belt slides";
+            EXPECT_EQ(ps.slip[a].x, 1.0f);
+            EXPECT_EQ(ps.slip[a].y, 0.0f);
+            ++sliding;
+        }
+        EXPECT_GT(belt, 0);
+        return sliding == belt ? 1 : sliding == 0 ? 0 : -1; // all, none, or some of the belt
+    };
+    EXPECT_EQ(slidingCount(RunOverrides{}), 1);
+    RunOverrides grips;
+    grips.floorSlides = false;
+    EXPECT_EQ(slidingCount(grips), 0);
+    RunOverrides paper;
+    paper.scheme = Scheme::Paper;
+    EXPECT_EQ(slidingCount(paper), 0);
+    paper.floorSlides = true; // a single option refines the paper's scheme
+    EXPECT_EQ(slidingCount(paper), 1);
+    RunOverrides towed;
+    towed.tank = Tank::Towed;
+    towed.floorSlides = true;
+    EXPECT_THROW(makeTransomSetup(p, towed, "transom_fn2.5"), std::invalid_argument);
+}
+
 // The averaging window: 3 lambda0 of travel below Fn_T = 2.25 (an intermittently wet transom), 4 from
 // 2.25 on (the breaking crest's slow cycle of about 5 lambda0), unless set; the layout's window lasts
 // that travel at U, and --window overrides it.

@@ -121,6 +121,12 @@ int main(int argc, char** argv) {
                    "raises and slows the water ahead of it, the afflux); off: the stream keeps the speed U, "
                    "and the water meets the body slower; default on")
         ->transform(sph::cases::choiceOf(sph::onOffByName()));
+    app.add_option("--floor", o.floorSlides,
+                   "Transom, channel: slides (the belt under the water is a free-slip floor: its particles "
+                   "push the water only upward, solver/wall_slip.hpp) or grips (the particle floor's "
+                   "friction, the default until 2026-12-25: it held the water ahead of the bow higher, "
+                   "cases/transom/README.md); default slides (--scheme paper: grips)")
+        ->transform(sph::cases::choiceOf(sph::cases::floorsByName()));
     app.add_option("--end-time", o.endTime, "Simulated time to run [s]; default: the case's");
     app.add_option("--output-interval", o.outputInterval,
                    "Simulated time between frames [s]; default: the case's");
@@ -128,10 +134,11 @@ int main(int argc, char** argv) {
            "--scheme", o.scheme,
            "Physics choices applied together, before the single options below that refine them: "
            "case (the case's own; the transom's: walls that hold suction with a repulsion, free "
-           "slip, particle shifting, alpha 0.01; Verlet's integrator) or paper (the paper's model: "
-           "the predictor-corrector, dynamic boundary particles with density >= rho0, no-slip walls, "
-           "no wall repulsion, no particle shifting, no density diffusion, no tension control; the "
-           "transom's alpha 0.02); default case")
+           "slip, the channel's floor sliding, particle shifting, alpha 0.01; Verlet's integrator) "
+           "or paper (the paper's model: the predictor-corrector, dynamic boundary particles with "
+           "density >= rho0, no-slip walls, the floor gripping, no wall repulsion, no particle "
+           "shifting, no density diffusion, no tension control; the transom's alpha 0.02); default "
+           "case")
         ->transform(sph::cases::choiceOf(sph::cases::schemesByName()));
     app.add_option(
         "--alpha", o.alpha,

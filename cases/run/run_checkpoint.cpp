@@ -38,7 +38,7 @@ void writeCheckpoint(const std::filesystem::path& file, const std::string& confi
     const ParticleSet& ps = sim.particles();
     out.put<std::int64_t>(ps.size());
     ParticleSet::forEachField(ps, [&](std::string_view name, FieldRole role, const auto& field) {
-        if (role != FieldRole::State && role != FieldRole::History) return; // History: empty if unused
+        if (role == FieldRole::StepStart || role == FieldRole::Scratch) return; // the others: empty if unused
         out.put(std::string(name));
         out.put(field);
     });
@@ -61,11 +61,10 @@ ResumedRun readCheckpoint(io::CheckpointReader& in, const std::string& config) {
     ResumedRun run;
     const auto n = in.get<std::int64_t>();
     ParticleSet::forEachField(run.particles, [&](std::string_view name, FieldRole role, auto& field) {
-        if (role == FieldRole::State || role == FieldRole::History) {
+        if (role != FieldRole::StepStart && role != FieldRole::Scratch) {
             in.expect(std::string(name));
             in.get(field);
-            if (static_cast<std::int64_t>(field.size()) != n &&
-                !(role == FieldRole::History && field.empty()))
+            if (static_cast<std::int64_t>(field.size()) != n && !(role != FieldRole::State && field.empty()))
                 throw std::runtime_error("checkpoint '" + in.path().string() + "' is broken: field " +
                                          std::string(name) + " has " + std::to_string(field.size()) +
                                          " values for " + std::to_string(n) + " particles");

@@ -104,7 +104,8 @@ void addTowedTank(CaseSetup& setup, const TransomParams& p, const TransomLayout&
 }
 
 // The open channel: the water from the outflow buffer to the inflow buffer, the body (type Wall) at
-// rest in it, the bottom a belt (type Body) that runs with the stream, -bodySpeed(t) (open_channel.hpp).
+// rest in it, the bottom a belt (type Body) that runs with the stream, -bodySpeed(t) (open_channel.hpp),
+// and slides (p.floorSlides: its particles' tangent along the stream, solver/wall_slip.hpp).
 void addOpenChannel(CaseSetup& setup, const TransomParams& p, const TransomLayout& L,
                     const std::function<Real(Real)>& rhoAt) {
     const double W = L.bufferWidth;
@@ -118,8 +119,13 @@ void addOpenChannel(CaseSetup& setup, const TransomParams& p, const TransomLayou
     addTransomBody(setup.particles, p, L, ParticleType::Wall, rhoAt);
     const double beltStart = -W - kWallLayers * L.dx;
     const double beltLength = L.tankLength + 2.0 * (W + kWallLayers * L.dx);
+    const int beltFirst = setup.particles.size();
     addBoundaryBlock(setup.particles, Vec(beltStart, -L.depth - kWallLayers * L.dx),
                      Vec(beltStart + beltLength, -L.depth), L.dx, ParticleType::Body, rhoAt);
+    if (p.floorSlides) {
+        setup.particles.slip.resize(setup.particles.size());
+        for (int a = beltFirst; a < setup.particles.size(); ++a) setup.particles.slip[a] = {1.0f, 0.0f};
+    }
     OpenChannel c;
     c.stream = PrescribedMotion{[L](Real t) { return Vec(-L.bodySpeed(t), 0.0); }};
     c.inflowX = L.tankLength;
@@ -180,6 +186,9 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
         throw std::invalid_argument("--hold-stream applies to the open channel (the towed body's speed is "
                                     "prescribed)");
     if (o.holdStream) p.holdStream = *o.holdStream;
+    if (o.floorSlides && p.tank != Tank::Channel)
+        throw std::invalid_argument("--floor applies to the open channel (the towed tank's floor is a wall "
+                                    "at rest)");
     if (o.aheadGap && p.tank == Tank::Channel)
         throw std::invalid_argument("--ahead-gap applies to the towed tank (the channel's inflow is "
                                     "a fixed distance ahead of the bow)");
@@ -240,6 +249,8 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     s.boundaryViscosity = p.boundaryViscosity;
     s.measureForceOn = L.hullType(); // the drag
     applyCommonOverrides(o, setup);
+    if (setup.scheme == Scheme::Paper) p.floorSlides = false; // the paper's walls: plain particles
+    if (o.floorSlides) p.floorSlides = *o.floorSlides;
 
     const TaitEos eos = s.eos;
     const double g = L.g;
@@ -268,7 +279,10 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
         setup.configKeys.emplace_back("ahead-gap", p.aheadGap);
     }
     setup.configWords.emplace_back("tank", toString(p.tank));
-    if (p.tank == Tank::Channel) setup.configWords.emplace_back("hold-stream", p.holdStream ? "on" : "off");
+    if (p.tank == Tank::Channel) {
+        setup.configWords.emplace_back("hold-stream", p.holdStream ? "on" : "off");
+        setup.configWords.emplace_back("floor", p.floorSlides ? "slides" : "grips");
+    }
     setup.configWords.emplace_back("bow", toString(p.bow));
 
     std::ostringstream note;

@@ -1,0 +1,104 @@
+// Unit tests of the sliding walls (solver/wall_slip.hpp): a wall particle with a tangent pushes fluid only
+// along its normal, and a fluid block on a sliding floor that runs past it takes no momentum along it.
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace sph;
+using namespace sph::test;
+
+namespace {
+
+// The force on a compressed fluid particle at the origin and its reaction on one wall particle at rest
+// 0.72 dx from it, below and to the side (inside the repulsion's range 0.8 dx), with the wall's tangent t.
+struct PairForces {
+    Vec onFluid, onWall;
+};
+
+PairForces forcesWithTangent(const Vec& t, Real repulsion, PairPrecision precision) {
+    const Real dx = 0.01, mFluid = 1005.0 * dx * dx, mWall = 1000.0 * dx * dx;
+    ParticleSet ps;
+    ps.add(Vec(0.0, 0.0), Vec::Zero(), 1005.0, mFluid, ParticleType::Fluid); // P > 0
+    ps.add(Vec(0.4 * dx, -0.6 * dx), Vec::Zero(), 1000.0, mWall, ParticleType::Wall);
+    ps.slip.resize(2);
+    ps.slip[1] = {float(t.x()), float(t.y())};
+    SolverSettings s = freeSettings(dx);
+    s.wallRepulsion = repulsion;
+    s.pairPrecision = precision;
+    Simulation sim(ps, s);
+    sim.evaluateRates(0.0);
+    const ParticleSet& out = sim.particles();
+    return {mFluid * out.dvdt[indexOfId(out, 0)], mWall * out.dvdt[indexOfId(out, 1)]};
+}
+
+} // namespace
+
+// Gripping (t = 0), the pair's pressure and repulsion push the fluid along r_ab, which has a part along
+// the wall; sliding along x, that part is gone exactly and the normal part is the gripping one's, bit for
+// bit; a tilted tangent leaves no force along itself (to the round-off of its float storage). The wall's
+// reaction stays equal and opposite in each case. With or without the repulsion (the slip alone selects the
+// walls' contact terms), in double and single pair precision.
+TEST(WallSlip, SlidingWallPushesFluidAlongItsNormalOnly) {
+    for (const PairPrecision precision : {PairPrecision::Double, PairPrecision::Single}) {
+        const Real roundOff = precision == PairPrecision::Double ? 1e-12 : 1e-6;
+        for (const Real repulsion : {0.0, 10.0}) {
+            const PairForces grip = forcesWithTangent(Vec::Zero(), repulsion, precision);
+            const PairForces slide = forcesWithTangent(Vec(1.0, 0.0), repulsion, precision);
+            const Vec tilt(0.6, 0.8);
+            const PairForces tilted = forcesWithTangent(tilt, repulsion, precision);
+            const Real scale = grip.onFluid.norm();
+            ASSERT_GT(std::abs(grip.onFluid.x()), 0.1 * scale) << "the gripping force has a part along x";
+            EXPECT_EQ(slide.onFluid.x(), 0.0);
+            EXPECT_EQ(slide.onFluid.y(), grip.onFluid.y());
+            EXPECT_EQ(slide.onWall.x(), 0.0);
+            EXPECT_NEAR(tilted.onFluid.dot(tilt), 0.0, 1e-6 * scale); // the tangent is stored in float
+            EXPECT_GT(tilted.onFluid.norm(), 0.1 * scale);
+            for (const PairForces& f : {grip, slide, tilted})
+                EXPECT_NEAR((f.onFluid + f.onWall).norm(), 0.0, roundOff * scale);
+        }
+    }
+}
+
+// A jittered, compressed block of fluid at rest on three rows of floor running past it at 0.5 m/s, with
+// the artificial viscosity against walls on: gripping, the floor's pressure, viscosity and repulsion pull
+// the block along; sliding, the block's momentum along the floor does not change (the sum of m dv/dt
+// along x over the fluid is round-off of the vertical push), as on a free-slip wall.
+TEST(WallSlip, FluidOnASlidingFloorTakesNoMomentumAlongIt) {
+    auto pullAlongFloor = [](bool slides) {
+        const Real dx = 0.01;
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<Real> jitter(-0.15 * dx, 0.15 * dx), squeeze(1000.0, 1010.0);
+        ParticleSet ps;
+        for (int i = 0; i < 16; ++i)
+            for (int j = 0; j < 6; ++j)
+                ps.add(Vec((i + 0.5) * dx + jitter(rng), (j + 0.5) * dx + jitter(rng)), Vec::Zero(),
+                       squeeze(rng), 1000.0 * dx * dx, ParticleType::Fluid);
+        for (int i = -3; i < 19; ++i)
+            for (int j = 0; j < 3; ++j) {
+                ps.add(Vec((i + 0.5) * dx, -(j + 0.5) * dx), Vec(0.5, 0.0), 1000.0, 1000.0 * dx * dx,
+                       ParticleType::Body);
+                if (!slides) continue;
+                ps.slip.resize(ps.size());
+                ps.slip.back() = {1.0f, 0.0f};
+            }
+        SolverSettings s = freeSettings(dx);
+        s.alpha = 0.1;
+        s.wallRepulsion = 1.0;
+        Simulation sim(ps, s);
+        sim.evaluateRates(0.0);
+        const ParticleSet& out = sim.particles();
+        Real along = 0.0, across = 0.0;
+        for (int a = 0; a < out.size(); ++a)
+            if (out.isFluid(a)) {
+                along += out.m[a] * out.dvdt[a].x();
+                across += out.m[a] * std::abs(out.dvdt[a].y());
+            }
+        EXPECT_GT(across, 0.0);
+        return std::abs(along) / across;
+    };
+    EXPECT_GT(pullAlongFloor(false), 1e-3); // the lattice's grip
+    EXPECT_LT(pullAlongFloor(true), 1e-12); // double pair precision: round-off
+}
