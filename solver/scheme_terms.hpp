@@ -71,9 +71,10 @@ void symmetricDouble(ParticleSet& ps, const NeighborSearch& nbrs, const CubicSpl
 
 // Boundary particles: continuity with the dynamic boundary; nothing with the extrapolated wall pressure,
 // whose pass sets their pressure before the rates. Fluid particles: continuity, momentum, XSPH if on,
-// the signal speed, the wall repulsion if on, the shifting sums if on, the density diffusion if on, and
-// last, with the repulsion, the sliding walls' slip (which acts on the sum of the terms before it).
-template <class Viscosity, bool tensionControl, XsphMode xsph, bool withRepulsion, bool withShifting,
+// the signal speed, with the walls' contact terms the repulsion, the shifting sums if on, the density
+// diffusion if on, and last, with the contact terms, the sliding walls' slip (on the sum of the terms before
+// it).
+template <class Viscosity, bool tensionControl, XsphMode xsph, bool withWallContact, bool withShifting,
           bool withDiffusion, WallCoupling coupling>
 RatesFunction ratesFor(PairLoop pairLoop, PairPrecision precision) {
     constexpr bool dynamicBoundary =
@@ -83,52 +84,53 @@ RatesFunction ratesFor(PairLoop pairLoop, PairPrecision precision) {
     using Base = std::conditional_t<
         xsph == XsphMode::Off, TermList<Continuity, Pressure, SignalSpeed>,
         TermList<Continuity, Pressure, XsphMean<xsph == XsphMode::WithWalls>, SignalSpeed>>;
-    using WithRepulsion =
-        std::conditional_t<withRepulsion, typename Base::template With<WallRepulsion>, Base>;
+    using WithContact =
+        std::conditional_t<withWallContact, typename Base::template With<WallRepulsion>, Base>;
     using WithShifting =
-        std::conditional_t<withShifting, typename WithRepulsion::template With<ShiftingSums>, WithRepulsion>;
+        std::conditional_t<withShifting, typename WithContact::template With<ShiftingSums>, WithContact>;
     using WithDiffusion =
         std::conditional_t<withDiffusion, typename WithShifting::template With<DensityDiffusion>,
                            WithShifting>;
     using FluidTerms =
-        std::conditional_t<withRepulsion, typename WithDiffusion::template With<WallSlip>, WithDiffusion>;
+        std::conditional_t<withWallContact, typename WithDiffusion::template With<WallSlip>, WithDiffusion>;
     if (pairLoop == PairLoop::Gather) return &gather<FluidTerms, BoundaryTerms>;
     return precision == PairPrecision::Single ? &symmetricSingle<FluidTerms, BoundaryTerms>
                                               : &symmetricDouble<FluidTerms, BoundaryTerms>;
 }
 
-template <class Viscosity, bool tc, XsphMode xsph, bool withRepulsion, bool withShifting, bool withDiffusion>
+template <class Viscosity, bool tc, XsphMode xsph, bool withWallContact, bool withShifting,
+          bool withDiffusion>
 RatesFunction ratesFor(WallCoupling coupling, PairLoop pairLoop, PairPrecision precision) {
     switch (coupling) {
     case WallCoupling::DynamicFloored:
-        return ratesFor<Viscosity, tc, xsph, withRepulsion, withShifting, withDiffusion,
+        return ratesFor<Viscosity, tc, xsph, withWallContact, withShifting, withDiffusion,
                         WallCoupling::DynamicFloored>(pairLoop, precision);
     case WallCoupling::Dynamic:
-        return ratesFor<Viscosity, tc, xsph, withRepulsion, withShifting, withDiffusion,
+        return ratesFor<Viscosity, tc, xsph, withWallContact, withShifting, withDiffusion,
                         WallCoupling::Dynamic>(pairLoop, precision);
     case WallCoupling::ExtrapolatedFloored:
-        return ratesFor<Viscosity, tc, xsph, withRepulsion, withShifting, withDiffusion,
+        return ratesFor<Viscosity, tc, xsph, withWallContact, withShifting, withDiffusion,
                         WallCoupling::ExtrapolatedFloored>(pairLoop, precision);
     case WallCoupling::Extrapolated:
         break;
     }
-    return ratesFor<Viscosity, tc, xsph, withRepulsion, withShifting, withDiffusion,
+    return ratesFor<Viscosity, tc, xsph, withWallContact, withShifting, withDiffusion,
                     WallCoupling::Extrapolated>(pairLoop, precision);
 }
 
-template <class Viscosity, bool tc, XsphMode xsph, bool withRepulsion, bool withShifting>
+template <class Viscosity, bool tc, XsphMode xsph, bool withWallContact, bool withShifting>
 RatesFunction ratesFor(const FluidOptions& f, WallCoupling coupling) {
     return f.diffusion
-               ? ratesFor<Viscosity, tc, xsph, withRepulsion, withShifting, true>(coupling, f.pairLoop,
-                                                                                  f.pairPrecision)
-               : ratesFor<Viscosity, tc, xsph, withRepulsion, withShifting, false>(coupling, f.pairLoop,
-                                                                                   f.pairPrecision);
+               ? ratesFor<Viscosity, tc, xsph, withWallContact, withShifting, true>(coupling, f.pairLoop,
+                                                                                    f.pairPrecision)
+               : ratesFor<Viscosity, tc, xsph, withWallContact, withShifting, false>(coupling, f.pairLoop,
+                                                                                     f.pairPrecision);
 }
 
-template <class Viscosity, bool tc, XsphMode xsph, bool withRepulsion>
+template <class Viscosity, bool tc, XsphMode xsph, bool withWallContact>
 RatesFunction ratesFor(const FluidOptions& f, WallCoupling coupling) {
-    return f.shifting ? ratesFor<Viscosity, tc, xsph, withRepulsion, true>(f, coupling)
-                      : ratesFor<Viscosity, tc, xsph, withRepulsion, false>(f, coupling);
+    return f.shifting ? ratesFor<Viscosity, tc, xsph, withWallContact, true>(f, coupling)
+                      : ratesFor<Viscosity, tc, xsph, withWallContact, false>(f, coupling);
 }
 
 template <class Viscosity, bool tc, XsphMode xsph>
