@@ -46,6 +46,8 @@ void checkCaseOptions(const CaseInfo& info, const RunOverrides& o) {
         throw std::invalid_argument("case '" + info.name + "' takes no --hold-stream");
     if (o.floorSlides && !info.takesWindow)
         throw std::invalid_argument("case '" + info.name + "' takes no --floor");
+    if (o.hullSlides && !info.takesWindow)
+        throw std::invalid_argument("case '" + info.name + "' takes no --hull");
     if (o.paperResolution && !info.hasPaperResolution)
         throw std::invalid_argument("case '" + info.name + "' has no paper resolution");
 }
@@ -79,7 +81,7 @@ std::map<std::string, Bow> bowsByName() {
     return {{toString(Bow::Stem), Bow::Stem}, {toString(Bow::Ramp), Bow::Ramp}};
 }
 
-std::map<std::string, bool> floorsByName() {
+std::map<std::string, bool> slidingByName() {
     return {{"slides", true}, {"grips", false}};
 }
 

@@ -49,8 +49,8 @@ enum class Bow { Stem, Ramp };
 std::string toString(Bow b);
 // Every bow by its toString name, for the command line.
 std::map<std::string, Bow> bowsByName();
-// --floor's names: slides (true), grips (false).
-std::map<std::string, bool> floorsByName();
+// --floor's and --hull's names: slides (true), grips (false).
+std::map<std::string, bool> slidingByName();
 
 // The run options the user may override; an empty value keeps the case's default.
 struct RunOverrides {
@@ -95,6 +95,7 @@ struct RunOverrides {
     std::optional<Bow> bow;                    // transom: the bow's shape
     std::optional<bool> holdStream;            // transom, channel: the water ahead held at U
     std::optional<bool> floorSlides;           // transom, channel: the belt slides (free slip) or grips
+    std::optional<bool> hullSlides;            // transom: the body's walls slide (free slip) or grip
 };
 
 // Something a case records while it runs (front position, wave cuts, ...), in CSV in the output folder.

@@ -54,6 +54,8 @@ expect_error "takes no --hold-stream" --case dam_break --hold-stream on
 expect_error "--floor applies to the open channel" --case transom --tank towed --floor slides
 expect_error "--floor: must be one of grips, slides, got .smooth." --case transom --floor smooth
 expect_error "takes no --floor" --case dam_break --floor grips
+expect_error "--hull: must be one of grips, slides, got .smooth." --case transom --hull smooth
+expect_error "takes no --hull" --case dam_break --hull slides
 expect_error "--tank: must be one of channel, towed, got .open." --case transom --tank open
 expect_error "takes no --tank" --case dam_break --tank channel
 expect_error "--bow: must be one of ramp, stem, got .round." --case transom --bow round
@@ -79,7 +81,7 @@ fi
 # The transom's own options are part of its config.toml too.
 if (cd "$tmp" && "$exe" --case transom --froude 3 --draft 0.5 --resolution 2 --end-time 0.001 \
         --boundary dynamic --boundary-viscosity 0.5 --boundary-floor on --wall-repulsion 2 --ramp 7.5 --window 1.5 \
-        --tank channel --hold-stream off --floor grips --bow stem --output tr1 >/dev/null &&
+        --tank channel --hold-stream off --floor grips --hull slides --bow stem --output tr1 >/dev/null &&
     "$exe" --config tr1/config.toml --output tr2 >/dev/null) &&
     grep -q "^froude = 3$" "$tmp/tr2/config.toml" && grep -q "^draft = 0.5$" "$tmp/tr2/config.toml" &&
     grep -q '^boundary = "dynamic"$' "$tmp/tr2/config.toml" && grep -q "^wall-repulsion = 2$" "$tmp/tr2/config.toml" &&
@@ -88,10 +90,11 @@ if (cd "$tmp" && "$exe" --case transom --froude 3 --draft 0.5 --resolution 2 --e
     grep -q "^window = 1.5$" "$tmp/tr2/config.toml" && grep -q '^tank = "channel"$' "$tmp/tr2/config.toml" &&
     grep -q "^develop = 4$" "$tmp/tr2/config.toml" && grep -q '^bow = "stem"$' "$tmp/tr2/config.toml" &&
     grep -q '^hold-stream = "off"$' "$tmp/tr2/config.toml" && grep -q '^floor = "grips"$' "$tmp/tr2/config.toml" &&
+    grep -q '^hull = "slides"$' "$tmp/tr2/config.toml" &&
     grep -q "body 10 T long, stem bow" "$tmp/tr2/config.toml"; then
-    echo "ok: transom --froude/--draft/--boundary/--boundary-viscosity/--boundary-floor/--wall-repulsion/--ramp/--window/--tank/--hold-stream/--floor/--bow rerun from config.toml"
+    echo "ok: transom --froude/--draft/--boundary/--boundary-viscosity/--boundary-floor/--wall-repulsion/--ramp/--window/--tank/--hold-stream/--floor/--hull/--bow rerun from config.toml"
 else
-    echo "FAIL: transom config.toml lost --froude, --draft, --boundary, --boundary-viscosity, --boundary-floor, --wall-repulsion, --ramp, --window, --tank, --hold-stream, --floor or --bow"; fail=1
+    echo "FAIL: transom config.toml lost --froude, --draft, --boundary, --boundary-viscosity, --boundary-floor, --wall-repulsion, --ramp, --window, --tank, --hold-stream, --floor, --hull or --bow"; fail=1
 fi
 # The towed tank's start and ahead gaps are part of its config.toml.
 if (cd "$tmp" && "$exe" --case transom --froude 1 --resolution 2 --end-time 0.001 --tank towed --start-gap 2 --ahead-gap 3 --output tr5 >/dev/null &&

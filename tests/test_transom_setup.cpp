@@ -313,6 +313,80 @@ TEST(Transom, ChannelFloorSlidesUnlessAskedToGrip) {
     EXPECT_THROW(makeTransomSetup(p, towed, "transom_fn2.5"), std::invalid_argument);
 }
 
+// The hull's tangents (--hull slides): the side of the outline nearest a point, the bottom's at the
+// transom's edge and the knuckle (the rule's tie), the slope's on the bow, vertical on the transom's face.
+TEST(Transom, HullTangentIsTheNearestSidesBottomFirstAtCorners) {
+    TransomParams p; // the ramp bow: 15 T long, the slope over the last 7.5 T up to 1.5 T above the water
+    const double T = 2.0;
+    const Vec slope = Vec(7.5, 2.5).normalized();
+    auto expectTangent = [&](double xRel, double y, const Vec& expected) {
+        const Vec t = transomHullTangent(p, T, xRel, y);
+        EXPECT_NEAR(t.x(), expected.x(), 1e-12) << xRel << ", " << y;
+        EXPECT_NEAR(t.y(), expected.y(), 1e-12) << xRel << ", " << y;
+    };
+    expectTangent(3.0 * T, -0.9 * T, Vec(1, 0));  // above the flat bottom
+    expectTangent(0.1 * T, -0.5 * T, Vec(0, 1));  // inside the transom's face
+    expectTangent(0.1 * T, -0.9 * T, Vec(1, 0));  // the edge's diagonal: the bottom's
+    expectTangent(0.05 * T, -0.9 * T, Vec(0, 1)); // nearer the face
+    expectTangent(-0.2 * T, -1.2 * T, Vec(1, 0)); // behind and below the edge: the bottom's end
+    expectTangent(11.0 * T, -0.5 * T, slope);     // inside the bow's slope
+    expectTangent(14.9 * T, 2.0 * T, Vec(0, 1));  // the stem above the slope
+    expectTangent(7.4 * T, -0.9 * T, Vec(1, 0));  // either side of the knuckle
+    expectTangent(8.0 * T, -0.9 * T, slope);
+}
+
+// The hull grips by default; --hull slides gives each of its particles (type Wall in the channel, Body
+// in the towed tank) a unit tangent along its nearest side, so that the bottom's outer row slides along
+// the stream and the transom's outer column along the vertical; --scheme paper grips.
+TEST(Transom, HullSlidesOnlyWhenAsked) {
+    TransomParams p;
+    p.resolution = 2.0;
+    auto hullTangents = [&](const RunOverrides& o, Tank tank) {
+        RunOverrides run = o;
+        run.tank = tank;
+        TransomParams q = p;
+        setTank(q, tank);
+        const CaseSetup setup = makeTransomSetup(q, run, "transom_fn2.5");
+        const TransomLayout L = transomLayout(q);
+        const ParticleSet& ps = setup.particles;
+        int hull = 0, sliding = 0, bottomRow = 0, faceColumn = 0;
+        for (int a = 0; a < ps.size(); ++a) {
+            if (ps.type[a] != L.hullType()) continue; // the channel's belt and the towed tank's walls
+            ++hull;
+            if (ps.slip.empty() || (ps.slip[a].x == 0.0f && ps.slip[a].y == 0.0f)) continue;
+            ++sliding;
+            EXPECT_NEAR(std::hypot(ps.slip[a].x, ps.slip[a].y), 1.0, 1e-6); // float storage
+            const double xRel = ps.r[a].x() - L.transomStart, y = ps.r[a].y();
+            if (y < -L.T + L.dx && xRel > 1.0 * L.dx && xRel < 5.0 * L.T) {
+                ++bottomRow;
+                EXPECT_EQ(ps.slip[a].x, 1.0f);
+                EXPECT_EQ(ps.slip[a].y, 0.0f);
+            }
+            if (xRel < L.dx && y > -L.T + 1.0 * L.dx && y < 0.0) {
+                ++faceColumn;
+                EXPECT_EQ(ps.slip[a].x, 0.0f);
+                EXPECT_EQ(ps.slip[a].y, 1.0f);
+            }
+        }
+        EXPECT_GT(hull, 0);
+        if (sliding == 0) return 0;
+        EXPECT_EQ(sliding, hull) << "every hull particle slides";
+        EXPECT_GT(bottomRow, 0);
+        EXPECT_GT(faceColumn, 0);
+        return 1;
+    };
+    RunOverrides slides;
+    slides.hullSlides = true;
+    RunOverrides paper = slides;
+    paper.scheme = Scheme::Paper;
+    paper.hullSlides.reset();
+    for (Tank tank : {Tank::Channel, Tank::Towed}) {
+        EXPECT_EQ(hullTangents(RunOverrides{}, tank), 0);
+        EXPECT_EQ(hullTangents(slides, tank), 1);
+        EXPECT_EQ(hullTangents(paper, tank), 0);
+    }
+}
+
 // The averaging window: 3 lambda0 of travel below Fn_T = 2.25 (an intermittently wet transom), 4 from
 // 2.25 on (the breaking crest's slow cycle of about 5 lambda0), unless set; the layout's window lasts
 // that travel at U, and --window overrides it.

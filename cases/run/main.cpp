@@ -126,7 +126,13 @@ int main(int argc, char** argv) {
                    "push the water only upward, solver/wall_slip.hpp) or grips (the particle floor's "
                    "friction, the default until 2026-12-25: it held the water ahead of the bow higher, "
                    "cases/transom/README.md); default slides (--scheme paper: grips)")
-        ->transform(sph::cases::choiceOf(sph::cases::floorsByName()));
+        ->transform(sph::cases::choiceOf(sph::cases::slidingByName()));
+    app.add_option("--hull", o.hullSlides,
+                   "Transom: slides (each of the body's particles pushes the water only along the normal "
+                   "of the side of the hull nearest it, solver/wall_slip.hpp; at the transom's edge the "
+                   "bottom's) or grips (the particle wall's friction); default grips (--scheme paper: "
+                   "grips)")
+        ->transform(sph::cases::choiceOf(sph::cases::slidingByName()));
     app.add_option("--end-time", o.endTime, "Simulated time to run [s]; default: the case's");
     app.add_option("--output-interval", o.outputInterval,
                    "Simulated time between frames [s]; default: the case's");

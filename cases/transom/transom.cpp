@@ -24,7 +24,8 @@ const char* const kGenericName = "transom";  // the one transom case that takes 
 // where the slope ends above the water, the ramp bow), so that the bow's surface, the knuckle where
 // it meets the bottom and the stem where it meets the vertical face are as solid as a flat wall; the
 // rest of the outline filled on the dx lattice, except the lattice points closer than 3/4 dx to a
-// layer particle (and a hole that this leaves on the vertical face at some resolutions filled).
+// layer particle (and a hole that this leaves on the vertical face at some resolutions filled). A
+// hull that slides (p.hullSlides) gives each particle the tangent of the outline's side nearest it.
 void addTransomBody(ParticleSet& out, const TransomParams& p, const TransomLayout& L, ParticleType type,
                     const std::function<Real(Real)>& rhoAt) {
     const double T = L.T;
@@ -85,7 +86,14 @@ void addTransomBody(ParticleSet& out, const TransomParams& p, const TransomLayou
         if (std::abs(r.x() - faceX) <= 0.5 * dx && r.y() > layersTop) nextAbove = std::min(nextAbove, r.y());
     if (nextAbove < 1e300 && nextAbove - layersTop > 1.2 * dx)
         body.emplace_back(faceX, 0.5 * (layersTop + nextAbove));
+    const int first = out.size();
+    if (p.hullSlides) out.slip.resize(first);
     for (const Vec& r : body) out.add(r, Vec::Zero(), rhoAt(r.y()), rhoAt(r.y()) * dx * dx, type);
+    if (!p.hullSlides) return;
+    for (int a = first; a < out.size(); ++a) {
+        const Vec t = transomHullTangent(p, T, out.r[a].x() - L.transomStart, out.r[a].y());
+        out.slip[a] = {static_cast<float>(t.x()), static_cast<float>(t.y())};
+    }
 }
 
 // The towed tank: still water from x = 0 to the far wall, the body in it, the tank's walls; the body
@@ -249,8 +257,12 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
     s.boundaryViscosity = p.boundaryViscosity;
     s.measureForceOn = L.hullType(); // the drag
     applyCommonOverrides(o, setup);
-    if (setup.scheme == Scheme::Paper) p.floorSlides = false; // the paper's walls: plain particles
+    if (setup.scheme == Scheme::Paper) { // the paper's walls: plain particles
+        p.floorSlides = false;
+        p.hullSlides = false;
+    }
     if (o.floorSlides) p.floorSlides = *o.floorSlides;
+    if (o.hullSlides) p.hullSlides = *o.hullSlides;
 
     const TaitEos eos = s.eos;
     const double g = L.g;
@@ -283,6 +295,7 @@ CaseSetup makeTransomSetup(TransomParams p, const RunOverrides& o, const std::st
         setup.configWords.emplace_back("hold-stream", p.holdStream ? "on" : "off");
         setup.configWords.emplace_back("floor", p.floorSlides ? "slides" : "grips");
     }
+    setup.configWords.emplace_back("hull", p.hullSlides ? "slides" : "grips");
     setup.configWords.emplace_back("bow", toString(p.bow));
 
     std::ostringstream note;

@@ -78,6 +78,9 @@ struct TransomParams {
     // the hull's drag until 2026-12-25) held the water ahead of the bow 1.6 times the long-wave theory's
     // height (cases/transom/README.md, "The floor's friction"). --scheme paper: the floor grips.
     bool floorSlides = true;
+    // The hull slides as well (its particles' tangents along the nearest side of its outline,
+    // transomHullTangent) or grips (README.md here, "The hull's friction"). --scheme paper: it grips.
+    bool hullSlides = false;
 };
 
 // Sizes and times derived from the parameters, in SI units.
@@ -145,6 +148,13 @@ double soundSpeedFactorOf(const TransomParams& p);
 // The body outline: x in [transom, transom + L_b], y from the bottom (-T, rising linearly to 0 over
 // the bow) to the freeboard. True if (x, y) relative to the transom's x lies within it, shrunk by `inset`.
 bool insideTransomBody(const TransomParams& p, double T, double xRel, double y, double inset);
+
+// The unit tangent of the body's outline nearest (xRel, y) (relative to the transom's x, as
+// insideTransomBody): the bottom's (1, 0), the sloped bow's, the transom's and the stem's (0, 1), the
+// deck's (1, 0). At a corner (a point as near two sides) the side first in that order wins: at the
+// transom's edge and the knuckle the bottom, along which the water comes (README.md here, "The hull's
+// friction").
+Vec transomHullTangent(const TransomParams& p, double T, double xRel, double y);
 
 // The rule for "a fluid particle inside the body" (the probe's count and the health monitor's check):
 // r lies deeper than dx/2 inside the outline of the body at time t.

@@ -102,6 +102,31 @@ bool insideTransomBody(const TransomParams& p, double T, double xRel, double y, 
     return y > bottom + inset;
 }
 
+Vec transomHullTangent(const TransomParams& p, double T, double xRel, double y) {
+    const double length = p.bodyLength * T;
+    const double bowStart = length - p.bowLength * T;
+    const Vec knuckle(bowStart, -T), stemFoot(length, p.bowTop * T);
+    const Vec edge(0.0, -T), transomTop(0.0, p.freeboard * T), stemTop(length, p.freeboard * T);
+    struct Side {
+        Vec from, to;
+    };
+    const Side sides[] = {
+        {edge, knuckle}, {knuckle, stemFoot}, {edge, transomTop}, {stemFoot, stemTop}, {transomTop, stemTop}};
+    const Vec r(xRel, y);
+    double nearest = std::numeric_limits<double>::infinity();
+    Vec tangent = Vec(1.0, 0.0);
+    for (const Side& s : sides) {
+        const Vec d = s.to - s.from;
+        const double along = std::clamp((r - s.from).dot(d) / d.squaredNorm(), 0.0, 1.0);
+        const double distance = (r - s.from - along * d).norm();
+        if (distance < nearest - 1e-9 * T) {
+            nearest = distance;
+            tangent = d.normalized();
+        }
+    }
+    return tangent;
+}
+
 bool deepInsideTransomBody(const TransomParams& p, const TransomLayout& L, const Vec& r, double t) {
     return insideTransomBody(p, L.T, r.x() - L.transomX(t), r.y(), 0.5 * L.dx);
 }
