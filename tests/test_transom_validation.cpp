@@ -32,11 +32,13 @@ std::pair<TransomRun, TransomRun> sideBySide(First first, Second second) {
 
 // The bounds of tests/transom_validation.hpp at both Froude numbers, the transom drier at Fn_T = 2.5
 // than at 2, and the Froude number the body meets. Its runs are the default runs of README.md (bitwise:
-// the same particles at any thread count). In the channel 0.625 lambda0 deep (the default since session
-// 36) they pass the bottom's check, every bound (lambda/lambda0 0.915 and 0.917) and both Froude numbers
-// over T + level (1.94 and 2.39, the level ahead 0.060 and 0.095 T), and fail the order (dry 96.7% at
-// Fn_T 2 against 93.3% at 2.5: at T/dx 3 the face holds no water of its own and realisations move it by
-// 87-97% at both, README.md). lambda0 / 2 deep (session 35) the order held (86.7% against 90.4%) and Fn_T
+// the same particles at any thread count). With the floor sliding (the default since session 37) they
+// pass every check (2026-12-25, 680 s: met 1.97 and 2.45, dry 86.0% against 93.6%). With the floor
+// gripping (session 36) they passed the bottom's check, every bound and both Froude numbers (1.94 and
+// 2.39) and failed the order (dry 96.7% at Fn_T 2 against 93.3% at 2.5: at T/dx 3 the face holds no
+// water of its own and realisations move it by 87-97% at both, README.md); with the hull sliding too
+// (--hull slides, session 38, not the default) a1/T at 2.5 is 2.13, above its bound, and both faces
+// are dry (100% and 99.7%). lambda0 / 2 deep (session 35) the order held (86.7% against 90.4%) and Fn_T
 // 2.5's Froude number failed (2.35, the level 0.135 T); 0.4 lambda0 deep (session 34) both Froude numbers
 // failed (1.87, 2.27).
 TEST(TransomValidation, Froude2And25AgainstPhysicalBounds) {
