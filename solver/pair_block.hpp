@@ -15,26 +15,10 @@ namespace sph {
 constexpr int kLanes = 8;
 
 // What a pair reads of one particle besides r and v, packed in T in the particles' order: one load per
-// neighbour and one cache line instead of a load per field from seven arrays. slip: the sliding wall's
-// tangent in one number (slipCodeOf).
+// neighbour and one cache line instead of a load per field from seven arrays.
 template <class T> struct alignas(8 * sizeof(T)) PairRecord {
-    T rho, m, c, wall, pr, p, bulk, slip; // pr: P / rho^2
+    T rho, m, c, wall, pr, p, bulk, spare; // pr: P / rho^2
 };
-
-// A sliding wall's unit tangent t in one number: the slip takes t in either sense, so t is turned to
-// y >= 0 (x > 0 where y = 0) and only its x is kept, y being sqrt(1 - x^2); a particle without a tangent
-// gets kNoSlipCode, which decodes to (0, 0). The tangents along and across the stream, (1, 0) and (0, 1),
-// decode exactly.
-constexpr float kNoSlipCode = 2.0f;
-inline float slipCodeOf(WallTangent t) {
-    if (t.x == 0.0f && t.y == 0.0f) return kNoSlipCode;
-    return t.y < 0.0f || (t.y == 0.0f && t.x < 0.0f) ? -t.x : t.x;
-}
-template <class T> [[gnu::always_inline]] inline void slipTangentOf(T code, T& tx, T& ty) {
-    tx = code <= T(1) ? code : T(0);
-    const T y2 = T(1) - code * code;
-    ty = std::sqrt(y2 > T(0) ? y2 : T(0));
-}
 
 // Whether the pair loop in precision T reads b's fields from packed records: in single precision (32 bytes
 // per particle; 1.05 times the step rate, scripts/benchmark/README.md), not in double (64 bytes per
@@ -54,7 +38,7 @@ template <class T> struct PairSources {
     const Real* pOverRho2;
     const Real* p;
     const Real* bulk;
-    const WallTangent* slip;  // without kPackedRecords read on its own (kSlip); null when no particle slides
+    const WallTangent* slip;  // read on its own beside the records (kSlip); null when no particle slides
     const PairRecord<T>* rec; // with kPackedRecords
     Real h, eta2;
     Real support2; // (2h)^2: a pair beyond it adds exactly zero
@@ -69,10 +53,8 @@ template <class T> struct PairSources {
             records.resize(n);
 #pragma omp parallel for schedule(static)
             for (int a = 0; a < n; ++a)
-                records[a] = {T(ps.rho[a]),       T(ps.m[a]),
-                              T(ps.c[a]),         T(ps.wall[a]),
-                              T(ps.pOverRho2[a]), T(ps.p[a]),
-                              T(ps.bulk[a]),      T(ps.slip.empty() ? kNoSlipCode : slipCodeOf(ps.slip[a]))};
+                records[a] = {T(ps.rho[a]),       T(ps.m[a]), T(ps.c[a]),    T(ps.wall[a]),
+                              T(ps.pOverRho2[a]), T(ps.p[a]), T(ps.bulk[a]), T(0)};
         }
         return {ps.r.data()->data(),
                 ps.v.data()->data(),
@@ -93,19 +75,7 @@ template <class T> struct PairSources {
 
     PairRecord<T> recordOf(int a) const {
         if constexpr (kPackedRecords<T>) return rec[a];
-        return {T(rho[a]),       T(m[a]), T(c[a]),    T(wall[a]),
-                T(pOverRho2[a]), T(p[a]), T(bulk[a]), T(kNoSlipCode)};
-    }
-
-    // Particle b's sliding wall tangent (zero where it grips): from its record or from the array.
-    void tangentOf(int b, T& tx, T& ty) const {
-        if constexpr (kPackedRecords<T>) {
-            slipTangentOf(rec[b].slip, tx, ty);
-        } else {
-            const WallTangent t = slip ? slip[b] : WallTangent{};
-            tx = T(t.x);
-            ty = T(t.y);
-        }
+        return {T(rho[a]), T(m[a]), T(c[a]), T(wall[a]), T(pOverRho2[a]), T(p[a]), T(bulk[a]), T(0)};
     }
 };
 
@@ -118,10 +88,9 @@ template <class T> struct Destination {
     T tx, ty;
 
     static Destination of(const PairSources<T>& s, int a) {
-        Destination d{a,        s.r[2 * a],    s.r[2 * a + 1], s.v[2 * a], s.v[2 * a + 1],
-                      s.rho[a], s.recordOf(a), T(0),           T(0)};
-        s.tangentOf(a, d.tx, d.ty);
-        return d;
+        const WallTangent t = s.slip ? s.slip[a] : WallTangent{};
+        return {a,        s.r[2 * a],    s.r[2 * a + 1], s.v[2 * a], s.v[2 * a + 1],
+                s.rho[a], s.recordOf(a), T(t.x),         T(t.y)};
     }
 };
 
@@ -132,7 +101,7 @@ template <class T, unsigned reads> struct BlockLanes {
     T rx[kLanes], ry[kLanes], vx[kLanes], vy[kLanes], pad[kLanes], rhoAB[kLanes];
     PairRecord<T> R[kLanes];
     T rho_[kLanes], m_[kLanes], c_[kLanes], wall_[kLanes], pr_[kLanes], p_[kLanes], bulk_[kLanes];
-    T tx[kLanes], ty[kLanes]; // the sliding wall's tangent (read by few passes)
+    T tx[kLanes], ty[kLanes]; // the sliding wall's tangent, outside the records (read by few passes)
 
     // Lanes j < n take b = idx[j]; the others take a itself, `outside2` added to its r^2, so that they add
     // exactly zero.
@@ -145,7 +114,11 @@ template <class T, unsigned reads> struct BlockLanes {
             vy[j] = T(d.vy - s.v[2 * b + 1]);
             pad[j] = T(j < n ? 0.0 : outside2);
             if constexpr ((reads & kDensityDifference) != 0) rhoAB[j] = T(d.rho - s.rho[b]);
-            if constexpr ((reads & kSlip) != 0) s.tangentOf(b, tx[j], ty[j]);
+            if constexpr ((reads & kSlip) != 0) {
+                const WallTangent t = s.slip ? s.slip[b] : WallTangent{};
+                tx[j] = T(t.x);
+                ty[j] = T(t.y);
+            }
             if constexpr (kPackedRecords<T>) {
                 R[j] = s.rec[b];
             } else {

@@ -1,6 +1,5 @@
 // Unit tests of the sliding walls (solver/wall_slip.hpp): a wall particle with a tangent pushes fluid only
 // along its normal, and a fluid block on a sliding floor that runs past it takes no momentum along it.
-#include "solver/pair_block.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -102,29 +101,4 @@ TEST(WallSlip, FluidOnASlidingFloorTakesNoMomentumAlongIt) {
     };
     EXPECT_GT(pullAlongFloor(false), 1e-3); // the lattice's grip
     EXPECT_LT(pullAlongFloor(true), 1e-12); // double pair precision: round-off
-}
-
-// The single-precision pass reads the tangent from the particle's packed record, as one number
-// (solver/pair_block.hpp, slipCodeOf): along and across the stream it decodes exactly, either sense to
-// the same tangent, no tangent to zero; so a tangent and its opposite give the same forces bit for bit.
-TEST(WallSlip, PackedTangentDecodesToTheTangentInEitherSense) {
-    auto decoded = [](float x, float y) {
-        float tx = -9.0f, ty = -9.0f;
-        slipTangentOf(slipCodeOf(WallTangent{x, y}), tx, ty);
-        return Vec(tx, ty);
-    };
-    EXPECT_EQ(decoded(1.0f, 0.0f), Vec(1.0, 0.0));
-    EXPECT_EQ(decoded(-1.0f, 0.0f), Vec(1.0, 0.0));
-    EXPECT_EQ(decoded(0.0f, 1.0f), Vec(0.0, 1.0));
-    EXPECT_EQ(decoded(0.0f, -1.0f), Vec(0.0, 1.0));
-    EXPECT_EQ(decoded(0.0f, 0.0f), Vec(0.0, 0.0));
-    const Vec tilted = decoded(0.6f, -0.8f); // turned to y >= 0
-    EXPECT_NEAR(tilted.x(), -0.6, 1e-7);     // float round-off
-    EXPECT_NEAR(tilted.y(), 0.8, 1e-7);
-    for (const PairPrecision precision : {PairPrecision::Double, PairPrecision::Single}) {
-        const PairForces forward = forcesWithTangent(Vec(1.0, 0.0), 10.0, precision);
-        const PairForces backward = forcesWithTangent(Vec(-1.0, 0.0), 10.0, precision);
-        EXPECT_EQ(forward.onFluid, backward.onFluid);
-        EXPECT_EQ(forward.onWall, backward.onWall);
-    }
 }
