@@ -149,7 +149,9 @@ expect_error "do not give --alpha" --resume "$tmp/run1" --alpha 0.1
 expect_error "no checkpoint" --resume "$tmp/run1"
 # Ctrl-C (SIGINT) writes a checkpoint and stops with exit 130; --resume finishes the run, and its
 # diagnostics are those of the same run made without the interruption.
-long=(--case dam_break --resolution 20 --end-time 0.2 --output-interval 0.05)
+# The signal goes once the run has written its second frame (t = 0.05 s of 1 s), not after a fixed
+# sleep: on an idle machine the whole run can end within a second.
+long=(--case dam_break --resolution 20 --end-time 1 --output-interval 0.05)
 (cd "$tmp" && TERM=xterm-256color "$exe" "${long[@]}" --output through >"$tmp/through.log" 2>&1)
 if grep -q $'\e' "$tmp/through.log"; then
     echo "FAIL: a run's log (not a terminal) holds an ANSI escape"; fail=1
@@ -158,7 +160,10 @@ else
 fi
 (cd "$tmp" && exec "$exe" "${long[@]}" --output stopped >/dev/null 2>"$tmp/stopped.err") &
 pid=$!
-sleep 1
+for _ in $(seq 600); do
+    [ -f "$tmp/stopped/frames/frame_00001.vtu" ] && break
+    sleep 0.1
+done
 kill -INT $pid
 wait $pid; rc=$?
 if [ "$rc" -ne 130 ] || ! grep -q "sph_omp --resume stopped" "$tmp/stopped.err" || [ ! -f "$tmp/stopped/checkpoint.bin" ]; then

@@ -313,8 +313,9 @@ TEST(Transom, ChannelFloorSlidesUnlessAskedToGrip) {
     EXPECT_THROW(makeTransomSetup(p, towed, "transom_fn2.5"), std::invalid_argument);
 }
 
-// The hull's tangents (--hull slides): the side of the outline nearest a point, the bottom's at the
-// transom's edge and the knuckle (the rule's tie), the slope's on the bow, vertical on the transom's face.
+// The hull's tangents (--hull slides): the side of the outline nearest a point, the bottom's on the
+// transom edge's diagonal (the rule's tie), the nearer side's either side of the knuckle, the slope's on
+// the bow, vertical on the transom's face.
 TEST(Transom, HullTangentIsTheNearestSidesBottomFirstAtCorners) {
     TransomParams p; // the ramp bow: 15 T long, the slope over the last 7.5 T up to 1.5 T above the water
     const double T = 2.0;
