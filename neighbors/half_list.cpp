@@ -11,25 +11,27 @@ constexpr int kBlock = 8;
 
 // Writes the points b in [begin, end) within sqrt(r2) of point a to out, in order, and returns how many:
 // the distances of a block of kBlock candidates in a vectorised loop, then a branch-free compaction. out
-// has room for end - begin entries.
-int writeWithin(const double* xy, int a, int begin, int end, double r2, int* out) {
+// has room for end - begin entries. With far points (far non-null) b is kept within sqrt(farR2) when it
+// or a (aFar) is far.
+template <bool withFar>
+int writeWithin(const double* xy, int a, int begin, int end, double r2, double farR2, bool aFar,
+                const unsigned char* far, int* out) {
     const double ax = xy[2 * a], ay = xy[2 * a + 1];
+    auto within = [&](int b) {
+        const double dx = ax - xy[2 * b], dy = ay - xy[2 * b + 1];
+        double reach2 = r2;
+        if constexpr (withFar) reach2 = aFar || far[b] != 0 ? farR2 : r2;
+        return dx * dx + dy * dy < reach2 ? 1 : 0;
+    };
     int keep[kBlock];
     int count = 0;
     for (int first = begin; first < end; first += kBlock) {
         const int n = end - first < kBlock ? end - first : kBlock;
         if (n == kBlock) {
-            const double* const block = xy + 2 * first;
 #pragma omp simd
-            for (int j = 0; j < kBlock; ++j) {
-                const double dx = ax - block[2 * j], dy = ay - block[2 * j + 1];
-                keep[j] = dx * dx + dy * dy < r2 ? 1 : 0;
-            }
+            for (int j = 0; j < kBlock; ++j) keep[j] = within(first + j);
         } else {
-            for (int j = 0; j < n; ++j) {
-                const double dx = ax - xy[2 * (first + j)], dy = ay - xy[2 * (first + j) + 1];
-                keep[j] = dx * dx + dy * dy < r2 ? 1 : 0;
-            }
+            for (int j = 0; j < n; ++j) keep[j] = within(first + j);
         }
         for (int j = 0; j < n; ++j) {
             out[count] = first + j;
@@ -41,11 +43,13 @@ int writeWithin(const double* xy, int a, int begin, int end, double r2, int* out
 
 } // namespace
 
-void HalfNeighborList::build(const std::vector<Point>& x, const CellGrid& grid, double radius) {
+void HalfNeighborList::build(const std::vector<Point>& x, const CellGrid& grid, double radius,
+                             const std::vector<unsigned char>& far, double farRadius) {
     points_ = static_cast<int>(x.size());
     const int numChunks = (points_ + kChunk - 1) / kChunk;
     chunks_.resize(numChunks);
-    const double r2 = radius * radius;
+    const double r2 = radius * radius, farR2 = farRadius * farRadius;
+    const unsigned char* const farOf = far.empty() ? nullptr : far.data();
     const double* const xy = x.empty() ? nullptr : x.data()->data(); // x0 y0 x1 y1 ...
 #pragma omp parallel for schedule(dynamic, 1)
     for (int c = 0; c < numChunks; ++c) {
@@ -68,7 +72,10 @@ void HalfNeighborList::build(const std::vector<Point>& x, const CellGrid& grid, 
             if (static_cast<int>(scratch.size()) < candidates) scratch.resize(candidates);
             int count = 0;
             for (int k = 0; k < ranges; ++k)
-                count += writeWithin(xy, a, begin[k], end[k], r2, scratch.data() + count);
+                count += farOf ? writeWithin<true>(xy, a, begin[k], end[k], r2, farR2, farOf[a] != 0, farOf,
+                                                   scratch.data() + count)
+                               : writeWithin<false>(xy, a, begin[k], end[k], r2, farR2, false, nullptr,
+                                                    scratch.data() + count);
             index.insert(index.end(), scratch.data(), scratch.data() + count);
         }
         const int used = static_cast<int>(index.size());

@@ -9,17 +9,20 @@
 
 namespace sph::neighbors {
 
-// The neighbours b > a of every point a within `radius` (the grid's cell size or less), in ascending
-// order, and a partition of the points into bands of whole cell rows. A pair's lower point is in the same
-// row as the other or in the row below, so visiting band k writes only to bands k and k + 1: the even
-// bands can run in parallel, then the odd ones, and every sum is made in an order fixed by the points
-// alone, whatever the number of threads. Build it after the points are sorted by the grid.
+// The neighbours b > a of every point a within `radius` (the grid's cell size or less), or within
+// `farRadius` (also no more than the cell size) when either point is marked far, in ascending order, and a
+// partition of the points into bands of whole cell rows. A pair's lower point is in the same row as the other
+// or in the row below, so visiting band k writes only to bands k and k + 1: the even bands can run in
+// parallel, then the odd ones, and every sum is made in an order fixed by the points alone, whatever the
+// number of threads. Build it after the points are sorted by the grid.
 class HalfNeighborList {
   public:
     // Bands aim at this many per list; fewer when the grid has fewer occupied rows.
     static constexpr int kTargetBands = 32;
 
-    void build(const std::vector<Point>& x, const CellGrid& grid, double radius);
+    // far: one flag a point (nonzero: far), or empty for none.
+    void build(const std::vector<Point>& x, const CellGrid& grid, double radius,
+               const std::vector<unsigned char>& far = {}, double farRadius = 0.0);
 
     // The neighbours of point a: count(a) of them from begin(a).
     const int* begin(int a) const {

@@ -12,7 +12,15 @@ namespace sph {
 // q = r / h, alpha_D = 10 / (7 pi h^2). Support radius 2h.
 class CubicSplineKernel {
   public:
-    explicit CubicSplineKernel(Real h) : h_(h), invH_(1.0 / h), alphaD_(10.0 / (7.0 * M_PI * h * h)) {}
+    explicit CubicSplineKernel(Real h) : h_(h), invH_(1.0 / h), alphaD_(normalisation(h)) {}
+
+    static Real normalisation(Real h) { return 10.0 / (7.0 * M_PI * h * h); }
+    // W / alpha_D at q = r / h, branch-free, in precision T (a term's own kernel value, the sliding walls').
+    template <class T> static T shape(T q) {
+        const T t = std::max(T(2) - q, T(0));
+        const T s = std::max(T(1) - q, T(0));
+        return T(0.25) * t * t * t - s * s * s;
+    }
 
     static constexpr Real kSupport = 2.0; // support radius in units of h
     Real h() const { return h_; }

@@ -1,6 +1,7 @@
 // What a physics term sees of one particle pair, and what it adds to particle a's rates.
 #pragma once
 
+#include "solver/kernel.hpp"
 #include "solver/particles.hpp"
 
 namespace sph {
@@ -17,6 +18,7 @@ struct RateParams {
     Real repulsionR0sq = 0.0;      // wall repulsion range r0^2 [m^2]
     Real diffusion = 0.0;          // density diffusion 2 delta h c0 [m^2/s] (solver/density_diffusion.hpp)
     Vec hydrostatic = Vec::Zero(); // rho0 gravity / c0^2: the hydrostatic density gradient [kg/m^4]
+    Real slipHalfLength = 0.0; // half a sliding wall particle's segment, dx / 2 [m] (solver/wall_slip.hpp)
 };
 
 // The fields of the two particles a term may read besides r, v and rho, which every pair reads. Each term
@@ -36,10 +38,13 @@ enum PairField : unsigned {
 // The terms' constants in the pair loop's precision T.
 template <class T> struct TermConstants {
     T alpha, alphaBoundary, repulsionD, repulsionR0sq, diffusion, hydrostaticX, hydrostaticY;
+    T invH, kernelNorm, slipHalfLength; // 1 / h, the kernel's alpha_D, dx / 2 (solver/wall_slip.hpp)
 
     static TermConstants of(const RateParams& p) {
-        return {T(p.alpha),     T(p.alphaBoundary),   T(p.repulsionD),     T(p.repulsionR0sq),
-                T(p.diffusion), T(p.hydrostatic.x()), T(p.hydrostatic.y())};
+        return {T(p.alpha),           T(p.alphaBoundary), T(p.repulsionD),
+                T(p.repulsionR0sq),   T(p.diffusion),     T(p.hydrostatic.x()),
+                T(p.hydrostatic.y()), T(1.0 / p.h),       T(CubicSplineKernel::normalisation(p.h)),
+                T(p.slipHalfLength)};
     }
 };
 

@@ -42,7 +42,10 @@ template <class T> struct PairSources {
     const PairRecord<T>* rec; // with kPackedRecords
     Real h, eta2;
     Real support2; // (2h)^2: a pair beyond it adds exactly zero
-    Real minDist;  // two particles at one point: r_ab = 0 gives grad W = 0, not 0 / 0
+    // The gather pass's reach^2: the support's, or with sliding walls (2h + dx/2)^2, within which a wall
+    // particle's segment still reaches the support (solver/wall_slip.hpp)
+    Real reach2;
+    Real minDist; // two particles at one point: r_ab = 0 gives grad W = 0, not 0 / 0
 
     // With kPackedRecords, fills `records` from the fields as they are now (the wall flag set).
     template <class Kernel>
@@ -70,6 +73,8 @@ template <class T> struct PairSources {
                 prm.h,
                 prm.eta2,
                 k.radius() * k.radius(),
+                ps.slip.empty() ? k.radius() * k.radius()
+                                : (k.radius() + prm.slipHalfLength) * (k.radius() + prm.slipHalfLength),
                 1e-9 * prm.h};
     }
 

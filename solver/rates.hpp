@@ -59,7 +59,7 @@ template <class Kernel, class Terms>
 RateAccumulator sumOverNeighbors(const PairSources<Real>& src, const TermConstants<Real>& k,
                                  const neighbors::CellGrid& grid, const Kernel& kernel, int a) {
     const Real* const r = src.r;
-    const Real support2 = src.support2;
+    const Real reach2 = src.reach2;
     const Real rax = r[2 * a], ray = r[2 * a + 1];
     const auto d = Destination<Real>::of(src, a);
     LaneSums<Real, Terms::template contains<ShiftingSums>> sums;
@@ -82,14 +82,14 @@ RateAccumulator sumOverNeighbors(const PairSources<Real>& src, const TermConstan
                 for (int j = 0; j < kLanes; ++j) {
                     const Real rx = rax - block[2 * j];
                     const Real ry = ray - block[2 * j + 1];
-                    keep[j] = (rx * rx + ry * ry < support2 ? 1 : 0) & (first + j != a ? 1 : 0);
+                    keep[j] = (rx * rx + ry * ry < reach2 ? 1 : 0) & (first + j != a ? 1 : 0);
                 }
             } else { // the range's last, partial block: lanes past the end test a itself
                 for (int j = 0; j < kLanes; ++j) {
                     const int b = j < n ? first + j : a;
                     const Real rx = rax - r[2 * b];
                     const Real ry = ray - r[2 * b + 1];
-                    keep[j] = (rx * rx + ry * ry < support2 ? 1 : 0) & (b != a ? 1 : 0);
+                    keep[j] = (rx * rx + ry * ry < reach2 ? 1 : 0) & (b != a ? 1 : 0);
                 }
             }
             for (int j = 0; j < kLanes; ++j) {

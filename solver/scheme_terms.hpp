@@ -92,7 +92,9 @@ RatesFunction ratesFor(PairLoop pairLoop, PairPrecision precision) {
         std::conditional_t<withDiffusion, typename WithShifting::template With<DensityDiffusion>,
                            WithShifting>;
     using FluidTerms =
-        std::conditional_t<withWallContact, typename WithDiffusion::template With<WallSlip>, WithDiffusion>;
+        std::conditional_t<withWallContact,
+                           typename WithDiffusion::template With<WallSlip<wallsOnlyPush(coupling)>>,
+                           WithDiffusion>;
     if (pairLoop == PairLoop::Gather) return &gather<FluidTerms, BoundaryTerms>;
     return precision == PairPrecision::Single ? &symmetricSingle<FluidTerms, BoundaryTerms>
                                               : &symmetricDouble<FluidTerms, BoundaryTerms>;

@@ -30,7 +30,8 @@ Simulation::Simulation(ParticleSet particles, const SolverSettings& settings,
     : ps_(std::move(particles)), settings_(settings), motion_(std::move(motion)),
       channel_(std::move(channel)), kernel_(settings.h()),
       rates_(selectRatesFunction(settings, ps_.anyWallSlides())), skin_(kSkinOverH * settings.h()),
-      time_(clock.time), dt_(clock.dt), steps_(clock.steps) {
+      slipReach_(ps_.anyWallSlides() ? 0.5 * settings.dx : 0.0), time_(clock.time), dt_(clock.dt),
+      steps_(clock.steps) {
     params_.h = settings.h();
     params_.eta2 = 0.01 * params_.h * params_.h;
     params_.alpha = settings.alpha;
@@ -39,6 +40,7 @@ Simulation::Simulation(ParticleSet particles, const SolverSettings& settings,
     params_.repulsionD = settings.wallRepulsion;
     params_.repulsionR0sq = kWallRepulsionRange * kWallRepulsionRange * settings.dx * settings.dx;
     params_.diffusion = 2.0 * settings.densityDiffusion * params_.h * settings.eos.c0;
+    params_.slipHalfLength = 0.5 * settings.dx;
     rebuildGrid(false);
     updateDerived(time_);
 }
@@ -52,7 +54,7 @@ Vec Simulation::gravityAt(Real t) const {
 
 void Simulation::rebuildGrid(bool carryStepStart, const std::vector<int>* keep) {
     const PhaseTimer timer(profile_.grid);
-    const Real cellSize = kernel_.radius() + skin_;
+    const Real cellSize = kernel_.radius() + skin_ + slipReach_;
     if (keep) {
         grid_.build(ps_.r, cellSize, settings_.domain, *keep);
     } else {
@@ -60,7 +62,15 @@ void Simulation::rebuildGrid(bool carryStepStart, const std::vector<int>* keep) 
     }
     ps_.reorder(grid_.permutation(), carryStepStart);
     // The list's pairs reach the padded support, so it stays valid as long as the grid does.
-    if (settings_.pairLoop == PairLoop::Symmetric) halfList_.build(ps_.r, grid_, kernel_.radius() + skin_);
+    if (settings_.pairLoop == PairLoop::Symmetric) {
+        slides_.clear();
+        if (slipReach_ > 0.0) {
+            slides_.resize(ps_.size());
+            for (int a = 0; a < ps_.size(); ++a) slides_[a] = ps_.slip[a].x != 0.0f || ps_.slip[a].y != 0.0f;
+        }
+        halfList_.build(ps_.r, grid_, kernel_.radius() + skin_, slides_,
+                        kernel_.radius() + slipReach_ + skin_);
+    }
     // A build at a step's start is followed by saveStepStart, whose rStart holds its positions.
     builtInsideStep_ = carryStepStart;
     if (carryStepStart) rAtBuild_ = ps_.r;

@@ -104,6 +104,11 @@ class Simulation {
     std::vector<Vec> rAtBuild_;
     bool builtInsideStep_ = false;
     Real skin_;
+    // How much farther than the support a sliding wall particle's pairs reach: half its segment, dx / 2
+    // (solver/wall_slip.hpp: a segment within the support of a particle beyond it still counts); 0 when
+    // no wall slides.
+    Real slipReach_;
+    std::vector<unsigned char> slides_; // per particle: a sliding wall (the list's far points)
     Real time_ = 0.0;
     Real dt_ = 0.0;
     long steps_ = 0;

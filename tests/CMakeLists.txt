@@ -14,7 +14,7 @@ sph_test(unit_tests unit OMP_WAIT_POLICY=PASSIVE
   test_kernel.cpp test_cell_grid.cpp test_particles.cpp test_rates.cpp test_mls_filter.cpp
   test_integrator.cpp test_boundary_motion.cpp test_threads.cpp test_io.cpp
   test_wake_metrics.cpp test_transom_setup.cpp test_transom_body.cpp test_flow_rules.cpp test_wall_pressure.cpp test_health.cpp test_progress.cpp
-  test_particle_shifting.cpp test_wall_slip.cpp test_density_diffusion.cpp test_tension_control.cpp test_output_safety.cpp test_half_list.cpp test_rates_symmetric.cpp test_open_channel.cpp test_stream_hold.cpp)
+  test_particle_shifting.cpp test_wall_slip.cpp test_wall_slip_tank.cpp test_density_diffusion.cpp test_tension_control.cpp test_output_safety.cpp test_half_list.cpp test_rates_symmetric.cpp test_open_channel.cpp test_stream_hold.cpp)
 sph_test(smoke_tests smoke OMP_WAIT_POLICY=PASSIVE test_smoke.cpp test_checkpoint.cpp test_rewindow.cpp)
 sph_test(validation_tests validation OMP_NUM_THREADS=1 test_validation.cpp test_transom_suite.cpp)
 sph_test(stability_tests stability OMP_NUM_THREADS=1 test_stability.cpp)

@@ -71,6 +71,31 @@ TEST(HalfNeighborList, EqualsBruteForceWithPointsOutsideTheBoxAndOnCellFaces) {
     expectListEqualsBruteForce(x, 0.1, 0.1, box);
 }
 
+// Far points: a pair is listed within the radius, or within the far radius when either point is far.
+TEST(HalfNeighborList, FarPointsReachTheFarRadius) {
+    const Box box{Point(0, 0), Point(1, 1)};
+    const double radius = 0.025, farRadius = 0.03;
+    const Sorted s = sortByGrid(randomPoints(3000, 6, 0.0, 1.0), farRadius, box);
+    std::vector<unsigned char> far(s.x.size());
+    for (std::size_t a = 0; a < far.size(); ++a) far[a] = a % 5 == 0;
+    HalfNeighborList list;
+    list.build(s.x, s.grid, radius, far, farRadius);
+    const auto all = bruteForceNeighbors(s.x, farRadius);
+    long farOnly = 0;
+    for (int a = 0; a < list.size(); ++a) {
+        std::vector<int> expected;
+        for (int b : all[a]) {
+            if (b <= a) continue;
+            const bool near = (s.x[a] - s.x[b]).norm() < radius;
+            if (near || far[a] || far[b]) expected.push_back(b);
+            farOnly += !near && (far[a] || far[b]);
+        }
+        const std::vector<int> got(list.begin(a), list.begin(a) + list.count(a));
+        EXPECT_EQ(got, expected) << "point " << a;
+    }
+    EXPECT_GT(farOnly, 100); // the far radius matters here
+}
+
 TEST(HalfNeighborList, OnePointAndNone) {
     const Box box{Point(0, 0), Point(1, 1)};
     expectListEqualsBruteForce({Point(0.5, 0.5)}, 0.1, 0.1, box);

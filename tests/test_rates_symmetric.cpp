@@ -36,9 +36,16 @@ template <class F> double relativeDifference(int n, F&& pair) {
 // and the pressure terms' cancellation in the sum): tolerance 1e-5 of the field's largest value (2026-12-18:
 // 2e-8 to 2e-6 measured); the action-reaction balance, a's lane sums rounded in float and b's reactions
 // added in double, to 1e-6 of the forces' sum of magnitudes (1e-8 to 3e-8 measured).
-void expectSymmetricEqualsGather(cases::RunOverrides o, PairPrecision precision) {
+void expectSymmetricEqualsGather(cases::RunOverrides o, PairPrecision precision, bool wallsSlide) {
     o.resolution = 14;
-    const cases::CaseSetup setup = cases::findCase("dam_break")->make(o);
+    cases::CaseSetup setup = cases::findCase("dam_break")->make(o);
+    if (wallsSlide) { // the floor along x, the side walls along y (solver/wall_slip.hpp)
+        ParticleSet& ps = setup.particles;
+        ps.slip.resize(ps.size());
+        for (int a = 0; a < ps.size(); ++a)
+            if (ps.isWallOrBody(a))
+                ps.slip[a] = ps.r[a].y() < 0.0 ? WallTangent{1.0f, 0.0f} : WallTangent{0.0f, 1.0f};
+    }
     const ParticleSet state = disorderedState(setup);
     SolverSettings gatherSettings = setup.settings;
     gatherSettings.pairLoop = PairLoop::Gather;
@@ -94,10 +101,10 @@ void expectSymmetricEqualsGather(cases::RunOverrides o, PairPrecision precision)
     EXPECT_GT(maxAcc, 1.0);
 }
 
-void expectSymmetricEqualsGather(const cases::RunOverrides& o) {
+void expectSymmetricEqualsGather(const cases::RunOverrides& o, bool wallsSlide = false) {
     for (PairPrecision precision : {PairPrecision::Double, PairPrecision::Single}) {
         SCOPED_TRACE(toString(precision));
-        expectSymmetricEqualsGather(o, precision);
+        expectSymmetricEqualsGather(o, precision, wallsSlide);
     }
 }
 
@@ -122,6 +129,16 @@ TEST(SymmetricRates, EqualGatherWithFlooredWallsShiftingAndNoXsph) {
     o.shifting = 0.08;
     o.eps = 0.0;
     expectSymmetricEqualsGather(o);
+}
+
+// Sliding walls: their pairs reach dx/2 beyond the support (a segment inside it), in the list's far pairs
+// and the gather pass's reach alike.
+TEST(SymmetricRates, EqualGatherWithSlidingWallsAndSuction) {
+    cases::RunOverrides o;
+    o.boundary = BoundaryModel::PressureExtrapolation;
+    o.boundaryFloor = false;
+    o.wallRepulsion = 1.0;
+    expectSymmetricEqualsGather(o, true);
 }
 
 TEST(SymmetricRates, EqualGatherWithDensityDiffusionAndTensionControl) {

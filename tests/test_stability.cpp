@@ -273,3 +273,42 @@ TEST(Stability, TransomWithoutArtificialViscosity) {
     }
     EXPECT_TRUE(std::isfinite(r.maxDensityDeviation));
 }
+
+// The sliding hull (--hull slides) with water at rest against the transom's face, Fn_T = 0.7: in the
+// towed tank 1.6 lambda0 deep at T/dx = 3 and 4.5, and in the channel at 4.5. Before the sliding walls
+// kept the pressure along them (solver/wall_slip.hpp) each of these runs stirred itself up and was stopped
+// by the health monitor within 0.5-3 s; each must now run to its end with no fluid in the body and no
+// boundary particle lost. (Whether the face stays wet at this resolution is not checked here: at T/dx = 3
+// the gripping hull's face runs dry as well, cases/transom/README.md.)
+TEST(Stability, SlidingHullHoldsWaterAgainstTheTransomFace) {
+    struct Run {
+        double resolution;
+        cases::Tank tank;
+    };
+    for (const Run& spec :
+         {Run{3.0, cases::Tank::Towed}, Run{4.5, cases::Tank::Towed}, Run{4.5, cases::Tank::Channel}}) {
+        cases::RunOverrides o;
+        o.froude = 0.7;
+        o.resolution = spec.resolution;
+        o.hullSlides = true;
+        o.tank = spec.tank;
+        if (spec.tank == cases::Tank::Towed) {
+            o.depth = 1.6;
+            o.startGap = 2.0;
+            o.ramp = 20.0;
+        }
+        cases::CaseSetup setup = cases::findCase("transom")->make(o);
+        auto* probe = dynamic_cast<cases::TransomProbe*>(setup.probes.front().get());
+        const bool towed = spec.tank == cases::Tank::Towed;
+        const Outcome r = run(setup, std::string("wet_face_") + (towed ? "towed_" : "channel_") +
+                                         std::to_string(static_cast<int>(10 * spec.resolution)));
+        const cases::TransomResults res = probe->results();
+        std::cout << "sliding hull, wet face, Fn_T 0.7, " << (towed ? "towed" : "channel") << ", T/dx "
+                  << spec.resolution << ": " << (r.stopped ? r.message : "ran to its end") << ", dry "
+                  << 100.0 * res.dryFraction << "%, most fluid inside the body " << res.maxFluidInBody
+                  << ", boundary lost " << res.boundaryLost << "\n";
+        EXPECT_FALSE(r.stopped) << r.message;
+        EXPECT_EQ(res.maxFluidInBody, 0);
+        EXPECT_EQ(res.boundaryLost, 0);
+    }
+}

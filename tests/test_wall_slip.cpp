@@ -37,11 +37,24 @@ PairForces forcesWithTangent(const Vec& t, Real repulsion, PairPrecision precisi
 } // namespace
 
 // Gripping (t = 0), the pair's pressure and repulsion push the fluid along r_ab, which has a part along
-// the wall; sliding along x, that part is gone exactly and the normal part is the gripping one's, bit for
-// bit; a tilted tangent leaves no force along itself (to the round-off of its float storage). The wall's
-// reaction stays equal and opposite in each case. With or without the repulsion (the slip alone selects the
-// walls' contact terms), in double and single pair precision.
-TEST(WallSlip, SlidingWallPushesFluidAlongItsNormalOnly) {
+// the wall; sliding along x, the part along the wall is the pressure's mean over the wall particle's
+// segment, -m_w (P_f/rho_f^2 + P_w/rho_w^2) [W(|r + t dx/2|) - W(|r - t dx/2|)] / dx (solver/wall_slip.hpp,
+// here with r = r_f - r_w), the repulsion's part is gone, and the normal part is the gripping one's, bit
+// for bit; a tilted tangent leaves the same mean along itself (to the round-off of its float storage).
+// The wall's reaction stays equal and opposite in each case. With or without the repulsion (the slip
+// alone selects the walls' contact terms), in double and single pair precision.
+TEST(WallSlip, SlidingWallPushesAlongItsNormalAndAlongItTheSegmentsMeanPressure) {
+    const Real dx = 0.01, mFluid = 1005.0 * dx * dx, mWall = 1000.0 * dx * dx;
+    const SolverSettings s = freeSettings(dx);
+    const CubicSplineKernel kernel(s.h());
+    const TaitEos eos = s.eos;
+    const Vec r(-0.4 * dx, 0.6 * dx); // fluid minus wall
+    auto meanAlong = [&](const Vec& t) {
+        const Real pressure = eos.pressure(1005.0) / (1005.0 * 1005.0); // the wall's P = 0 (rho0)
+        const Real mean =
+            (kernel.value((r + 0.5 * dx * t).norm()) - kernel.value((r - 0.5 * dx * t).norm())) / dx;
+        return -mFluid * mWall * pressure * mean;
+    };
     for (const PairPrecision precision : {PairPrecision::Double, PairPrecision::Single}) {
         const Real roundOff = precision == PairPrecision::Double ? 1e-12 : 1e-6;
         for (const Real repulsion : {0.0, 10.0}) {
@@ -51,14 +64,49 @@ TEST(WallSlip, SlidingWallPushesFluidAlongItsNormalOnly) {
             const PairForces tilted = forcesWithTangent(tilt, repulsion, precision);
             const Real scale = grip.onFluid.norm();
             ASSERT_GT(std::abs(grip.onFluid.x()), 0.1 * scale) << "the gripping force has a part along x";
-            EXPECT_EQ(slide.onFluid.x(), 0.0);
+            EXPECT_NEAR(slide.onFluid.x(), meanAlong(Vec(1.0, 0.0)), roundOff * scale);
+            EXPECT_GT(std::abs(slide.onFluid.x() - grip.onFluid.x()), 0.01 * scale);
             EXPECT_EQ(slide.onFluid.y(), grip.onFluid.y());
-            EXPECT_EQ(slide.onWall.x(), 0.0);
-            EXPECT_NEAR(tilted.onFluid.dot(tilt), 0.0, 1e-6 * scale); // the tangent is stored in float
+            EXPECT_NEAR(tilted.onFluid.dot(tilt), meanAlong(tilt), 1e-6 * scale); // t stored in float
             EXPECT_GT(tilted.onFluid.norm(), 0.1 * scale);
             for (const PairForces& f : {grip, slide, tilted})
                 EXPECT_NEAR((f.onFluid + f.onWall).norm(), 0.0, roundOff * scale);
         }
+    }
+}
+
+namespace {
+
+// The force along x on a fluid particle at uniform pressure, 1 dx above a straight wall of three rows of
+// 40 particles (dynamic boundary at the fluid's density), s dx along from one of its particles.
+Real pullAlongStraightWall(Real s, bool slides) {
+    const Real dx = 0.01, rho = 1005.0;
+    ParticleSet ps;
+    ps.add(Vec(s * dx, dx), Vec::Zero(), rho, rho * dx * dx, ParticleType::Fluid);
+    for (int i = -20; i < 20; ++i)
+        for (int j = 0; j < 3; ++j)
+            ps.add(Vec(i * dx, -j * dx), Vec::Zero(), rho, rho * dx * dx, ParticleType::Wall);
+    if (slides) {
+        ps.slip.resize(ps.size());
+        for (int a = 1; a < ps.size(); ++a) ps.slip[a] = {1.0f, 0.0f};
+    }
+    Simulation sim(ps, freeSettings(dx));
+    sim.evaluateRates(0.0);
+    const ParticleSet& out = sim.particles();
+    const int f = indexOfId(out, 0);
+    return out.dvdt[f].x() / out.dvdt[f].norm();
+}
+
+} // namespace
+
+// The hollows: at a uniform pressure a gripping wall pulls a fluid particle toward the nearest point
+// above one of its particles (a force along the wall of some percent of the push off it, the lattice's
+// friction when the wall moves past); along a sliding wall the segments' means telescope, and the force
+// along it is round-off wherever the particle is.
+TEST(WallSlip, UniformPressureAlongAStraightSlidingWallGivesNoForceAlongIt) {
+    for (const Real s : {0.1, 0.25, 0.4}) {
+        EXPECT_GT(std::abs(pullAlongStraightWall(s, false)), 3e-3) << s;
+        EXPECT_LT(std::abs(pullAlongStraightWall(s, true)), 1e-12) << s;
     }
 }
 
