@@ -123,16 +123,15 @@ int main(int argc, char** argv) {
         ->transform(sph::cases::choiceOf(sph::onOffByName()));
     app.add_option("--floor", o.floorSlides,
                    "Transom, channel: slides (the belt under the water is a free-slip floor: its particles "
-                   "push the water only upward, solver/wall_slip.hpp) or grips (the particle floor's "
+                   "exert no friction along it, solver/wall_slip.hpp) or grips (the particle floor's "
                    "friction, the default until 2026-12-25: it held the water ahead of the bow higher, "
                    "cases/transom/README.md); default slides (--scheme paper: grips)")
         ->transform(sph::cases::choiceOf(sph::cases::slidingByName()));
     app.add_option("--hull", o.hullSlides,
-                   "Transom: slides (each of the body's particles pushes the water only along the normal "
-                   "of the side of the hull nearest it, solver/wall_slip.hpp; at the transom's edge the "
-                   "bottom's) or grips (the particle wall's friction); default grips: sliding is measured, "
-                   "not yet the default, and unstable where water stands against the transom's face "
-                   "(at Fn_T 0.7 the run stops within 3 s; cases/transom/README.md, \"The hull's friction\")")
+                   "Transom: slides (the body's particles exert no friction along the side of the hull "
+                   "nearest each, solver/wall_slip.hpp; at the transom's edge the bottom's) or grips (the "
+                   "particle wall's friction); default grips (cases/transom/README.md, \"The hull's "
+                   "friction\")")
         ->transform(sph::cases::choiceOf(sph::cases::slidingByName()));
     app.add_option("--end-time", o.endTime, "Simulated time to run [s]; default: the case's");
     app.add_option("--output-interval", o.outputInterval,

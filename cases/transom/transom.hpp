@@ -73,7 +73,7 @@ struct TransomParams {
     // the body at U (solver/stream_hold.hpp): the afflux would otherwise slow it.
     bool holdStream = true;
     double holdTime = 10.0; // channel: the hold's time constant [T / U]
-    // Channel: the belt is a free-slip floor, its particles pushing the water only along the vertical
+    // Channel: the belt is a free-slip floor, its particles exerting no friction along it
     // (solver/wall_slip.hpp); a floor that grips (the lattice's friction, as much force on the stream as
     // the hull's drag until 2026-12-25) held the water ahead of the bow 1.6 times the long-wave theory's
     // height (cases/transom/README.md, "The floor's friction"). --scheme paper: the floor grips.
