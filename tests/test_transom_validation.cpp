@@ -32,8 +32,10 @@ std::pair<TransomRun, TransomRun> sideBySide(First first, Second second) {
 
 // The bounds of tests/transom_validation.hpp at both Froude numbers, the transom drier at Fn_T = 2.5
 // than at 2, and the Froude number the body meets. Its runs are the default runs of README.md (bitwise:
-// the same particles at any thread count). With the floor sliding (the default since session 37) they
-// pass every check (2026-12-25, 680 s: met 1.97 and 2.45, dry 86.0% against 93.6%). With the floor
+// the same particles at any thread count). With the sliding walls keeping the pressure along them
+// (session 40) they fail the order (dry 96.7% at Fn_T 2 against 90.8%, by the default runs) and pass
+// every other check. With the floor sliding as session 37 made it they passed every check (2026-12-25,
+// 680 s: met 1.97 and 2.45, dry 86.0% against 93.6%). With the floor
 // gripping (session 36) they passed the bottom's check, every bound and both Froude numbers (1.94 and
 // 2.39) and failed the order (dry 96.7% at Fn_T 2 against 93.3% at 2.5: at T/dx 3 the face holds no
 // water of its own and realisations move it by 87-97% at both, README.md); with the hull sliding too
