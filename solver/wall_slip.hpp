@@ -24,7 +24,7 @@ namespace sph {
 // Dropping the pressure along t altogether (this file's first form) took both away: water at rest against
 // a vertical sliding wall then sank along it (its weight is carried by the pressure gradient along the
 // wall), and fluid by a corner was pushed along the walls even at a uniform pressure, so that water at
-// rest against the transom's face stirred itself until the run stopped (tests/test_wall_slip.cpp). With
+// rest against the transom's face stirred itself until the run stopped (tests/test_wall_slip_tank.cpp). With
 // wallsOnlyPush the pressure sum is floored at zero, as in the momentum term's. The reaction (the wall's
 // drag) stays equal and opposite. Last in a pass's terms: it acts on the sum of the terms before it, and a
 // pair of two fluid or two wall particles keeps its rates unchanged.

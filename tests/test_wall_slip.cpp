@@ -1,5 +1,7 @@
-// Unit tests of the sliding walls (solver/wall_slip.hpp): a wall particle with a tangent pushes fluid only
-// along its normal, and a fluid block on a sliding floor that runs past it takes no momentum along it.
+// Unit tests of the sliding walls (solver/wall_slip.hpp): a wall particle with a tangent pushes fluid along
+// its wall only by the pressure's mean over its segment, a uniform pressure along a straight sliding wall
+// gives no force along it, and a fluid block on a sliding floor that runs past it takes no momentum along
+// it.
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -100,7 +102,7 @@ Real pullAlongStraightWall(Real s, bool slides) {
 } // namespace
 
 // The hollows: at a uniform pressure a gripping wall pulls a fluid particle toward the nearest point
-// above one of its particles (a force along the wall of some percent of the push off it, the lattice's
+// above one of its particles (a force along the wall of about 0.7% of the push off it, the lattice's
 // friction when the wall moves past); along a sliding wall the segments' means telescope, and the force
 // along it is round-off wherever the particle is.
 TEST(WallSlip, UniformPressureAlongAStraightSlidingWallGivesNoForceAlongIt) {
