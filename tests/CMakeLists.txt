@@ -49,3 +49,7 @@ set_tests_properties(benchmark_quick PROPERTIES LABELS smoke)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME convergence_gci COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/convergence_check.py)
 set_tests_properties(convergence_gci PROPERTIES LABELS unit)
+
+# The face's water against the first crest a lag later, on a run whose relation is built in.
+add_test(NAME face_crest_lag COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/face_crest_lag_check.py)
+set_tests_properties(face_crest_lag PROPERTIES LABELS unit)

@@ -79,7 +79,8 @@ struct TransomParams {
     // height (cases/transom/README.md, "The floor's friction"). --scheme paper: the floor grips.
     bool floorSlides = true;
     // The hull slides as well (its particles' tangents along the nearest side of its outline,
-    // transomHullTangent) or grips (README.md here, "The hull's friction"). --scheme paper: it grips.
+    // transomHullTangent) or grips (README.md here, "The sliding walls keep the pressure along them";
+    // HISTORY.md, "The hull's friction"). --scheme paper: it grips.
     bool hullSlides = false;
 };
 
