@@ -130,8 +130,8 @@ int main(int argc, char** argv) {
     app.add_option("--hull", o.hullSlides,
                    "Transom: slides (the body's particles exert no friction along the side of the hull "
                    "nearest each, solver/wall_slip.hpp; at the transom's edge the bottom's) or grips (the "
-                   "particle wall's friction); default grips (cases/transom/README.md, \"The hull's "
-                   "friction\")")
+                   "particle wall's friction); default grips (at T/dx 3 the two give nearly the same "
+                   "flow: cases/transom/README.md, \"The sliding walls keep the pressure along them\")")
         ->transform(sph::cases::choiceOf(sph::cases::slidingByName()));
     app.add_option("--end-time", o.endTime, "Simulated time to run [s]; default: the case's");
     app.add_option("--output-interval", o.outputInterval,
