@@ -4,7 +4,7 @@
 usage: scripts/face_crest_lag.py [--max-lag SECONDS] RUN_DIR ...
 
 For each RUN_DIR (a finished `sph_omp --case transom...` run) it reads eta.csv and the window's start
-from metrics.csv and, over the window's samples:
+from metrics.csv and, over the window's samples (window_start_s to window_end_s):
 - finds the station xi of the first crest of the mean profile (the highest mean elevation 1-12 T
   behind the transom, the probe's 0.5 T stations);
 - correlates the face's wetted height h(t) (the water standing on the face, wetted_height_m) with the
@@ -29,10 +29,10 @@ def metrics(run):
         return {row["metric"]: float(row["value"]) for row in csv.DictReader(f)}
 
 
-def read_window(run, start):
-    """(times, wetted heights, {xi/T: elevations}) of the samples at or after start."""
+def read_window(run, start, end):
+    """(times, wetted heights, {xi/T: elevations}) of the samples from start to end."""
     with open(os.path.join(run, "eta.csv")) as f:
-        rows = [r for r in csv.DictReader(f) if float(r["t_s"]) >= start]
+        rows = [r for r in csv.DictReader(f) if start <= float(r["t_s"]) <= end]
     if len(rows) < 10:
         sys.exit("face_crest_lag: %s: fewer than 10 samples in the window" % run)
     stations = {float(c[len("eta_xi"):-1]): c for c in rows[0] if c.startswith("eta_xi")}
@@ -60,7 +60,7 @@ def fit(x, y):
 def analyse(run, max_lag):
     m = metrics(run)
     draft = m["draft_m"]
-    times, heights, elevations = read_window(run, m["window_start_s"])
+    times, heights, elevations = read_window(run, m["window_start_s"], m.get("window_end_s", math.inf))
     behind = [xi for xi in elevations if 1.0 <= xi <= 12.0]
     if not behind:
         sys.exit("face_crest_lag: %s: no complete station 1-12 T behind the transom" % run)
