@@ -23,10 +23,7 @@ import os
 import statistics
 import sys
 
-
-def metrics(run):
-    with open(os.path.join(run, "metrics.csv")) as f:
-        return {row["metric"]: float(row["value"]) for row in csv.DictReader(f)}
+from convergence import read_metrics
 
 
 def read_window(run, start, end):
@@ -58,7 +55,7 @@ def fit(x, y):
 
 
 def analyse(run, max_lag):
-    m = metrics(run)
+    m = read_metrics(run)
     draft = m["draft_m"]
     times, heights, elevations = read_window(run, m["window_start_s"], m.get("window_end_s", math.inf))
     behind = [xi for xi in elevations if 1.0 <= xi <= 12.0]
