@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The long validation runs (label validation_long): the transom at Fn_T = 2 and 2.5 against the
 # physical bounds of VALIDATION.md section 3, Fn_T = 3, the regime's order, and the wet transom at
-# T/dx = 6 (towed), and the regime's order in the held channel at T/dx = 6: about 36 minutes on 2
-# cores (session 33), a minute or two more with session 34's window of 4 lambda0 at Fn_T 2.5.
+# T/dx = 6 (towed), and the regime's order in the held channel at T/dx = 6: about 70 minutes on 2
+# cores (session 42; the held channel's Fn_T 2.5 run, 199,000 particles at T/dx 6, takes 38 of them).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh

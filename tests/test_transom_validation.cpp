@@ -1,8 +1,8 @@
 // Long validation of the transom stern against physical bounds (VALIDATION.md section 3), at the
 // default T/dx = 3 (label validation_long, not in the suite): Fn_T = 2 and 2.5 run side by side, one
-// thread each (about 8 minutes on 2 cores, session 35: 464 s); Fn_T = 3 (about 11 minutes); and at
-// T/dx = 6 the wet transom at Fn_T = 1.0 and the order against 1.5 (about 4 minutes), and the order of
-// 1.5 and 2.5 in the held channel (about 20 minutes).
+// thread each (about 13 minutes on 2 cores, session 42: 759 s); Fn_T = 3 (about 13 minutes); and at
+// T/dx = 6 the wet transom at Fn_T = 1.0 and the order against 1.5 (about 6 minutes), and the order of
+// 1.5 and 2.5 in the held channel (about 38 minutes).
 #include "transom_validation.hpp"
 
 #include <thread>
@@ -33,12 +33,14 @@ std::pair<TransomRun, TransomRun> sideBySide(First first, Second second) {
 // The bounds of tests/transom_validation.hpp at both Froude numbers, the transom drier at Fn_T = 2.5
 // than at 2, and the Froude number the body meets. Its runs are the default runs of README.md (bitwise:
 // the same particles at any thread count). With the sliding walls keeping the pressure along them
-// (session 40) they fail the order (dry 96.7% at Fn_T 2 against 90.8%, by the default runs) and pass
-// every other check. With the floor sliding as session 37 made it they passed every check (2026-12-25,
-// 680 s: met 1.97 and 2.45, dry 86.0% against 93.6%). With the floor
-// gripping (session 36) they passed the bottom's check, every bound and both Froude numbers (1.94 and
-// 2.39) and failed the order (dry 96.7% at Fn_T 2 against 93.3% at 2.5: at T/dx 3 the face holds no
-// water of its own and realisations move it by 87-97% at both, README.md); with the hull sliding too
+// (session 40) they fail the order (dry 96.7% at Fn_T 2 against 90.8%; run in session 42, 759 s) and
+// pass every other check: at T/dx 3 the face holds no water of its own and realisations move the dry
+// fraction by 87-97% at both, so this dx does not decide the order, and the check stays until the
+// default's resolution does (cases/transom/README.md, "What stays wrong"). With the floor sliding as session
+// 37 made it they passed every check (2026-12-25, 680 s: met 1.97 and 2.45, dry 86.0% against 93.6%). With
+// the floor gripping (session 36) they passed the bottom's check, every bound and both Froude numbers (1.94
+// and 2.39) and failed the order (dry 96.7% at Fn_T 2 against 93.3% at 2.5: at T/dx 3 the face holds no water
+// of its own and realisations move it by 87-97% at both, README.md); with the hull sliding too
 // (--hull slides, session 38, not the default) a1/T at 2.5 is 2.13, above its bound, and both faces
 // are dry (100% and 99.7%). lambda0 / 2 deep (session 35) the order held (86.7% against 90.4%) and Fn_T
 // 2.5's Froude number failed (2.35, the level 0.135 T); 0.4 lambda0 deep (session 34) both Froude numbers
@@ -107,8 +109,9 @@ TEST(TransomValidation, WetTransomAndRegimeOrderAtSixParticlesPerDraft) {
 
 // The regime's order in the default tank, the held channel, at T/dx = 6 in the regime map's layout (2
 // lambda0 of travel before a window of 1 lambda0; cases/transom/README.md, "The ventilation regime"):
-// Fn_T = 1.5 against 2.5, side by side, one thread each, about 20 minutes (2.5's run). Its runs take the
-// map's options (the map of session 33: dry 68% (halves 50%, 86%) and 100% (100%, 100%); session 27's
+// Fn_T = 1.5 against 2.5, side by side, one thread each, about 38 minutes (2.5's run). Its runs take the
+// map's options (session 42, the default: dry 35.7% (halves 21.4%, 50.0%) and 100% (100%, 100%), 2,293
+// s; the map of session 33: dry 68% (halves 50%, 86%) and 100% (100%, 100%); session 27's
 // code: 39% (7%, 71%) and 100%, and the test passed in 43 minutes; lambda0 / 2 deep, session 35: 46%
 // (29%, 64%) and 100%, 29 minutes). Bound: drier at 2.5 beyond the
 // window's error (Peltonen et al. 2021: wet at 1.75, critical at 2.66; Vanden-Broeck 1980: steady
