@@ -117,7 +117,8 @@ TEST_P(UnstableRun, IsStoppedWithTheCauseAndLeavesAReadableSeries) {
     o.endTime = 0.5;
     cases::CaseSetup setup = cases::findCase("dam_break")->make(o);
     const int particles = setup.particles.size();
-    const fs::path dir = fs::temp_directory_path() / "sph_omp_smoke_unstable";
+    // One folder per integrator: ctest -j2 runs the two instances at once.
+    const fs::path dir = fs::temp_directory_path() / ("sph_omp_smoke_unstable_" + toString(GetParam()));
     fs::remove_all(dir);
     std::ostringstream log;
     std::string message;
